@@ -138,11 +138,9 @@ void Coupled::couple(std::string_view from, std::string_view to) {
 
 void Coupled::couple_ports(PortBase& from, PortBase& to) {
   CouplingKind kind = classify(from, to);
-  for (const Coupling& c : couplings_) {
-    if (c.from == &from && c.to == &to) {
-      throw CouplingError("'" + from.full_name() + "' is already coupled to '" + to.full_name() +
-                          "' in '" + path() + "'");
-    }
+  if (std::find(from.links_.begin(), from.links_.end(), &to) != from.links_.end()) {
+    throw CouplingError("'" + from.full_name() + "' is already coupled to '" + to.full_name() +
+                        "' in '" + path() + "'");
   }
   if (sim_ != nullptr && sim_->in_step()) {
     Simulator::PendingOp op;

@@ -17,7 +17,7 @@ void check_name(const std::string& name, const char* what) {
 }  // namespace
 
 PortBase::PortBase(Model& owner, std::string name, PortDirection direction, std::type_index type)
-    : owner_(&owner), name_(std::move(name)), direction_(direction), type_(type) {
+    : owner_(&owner), name_(std::move(name)), type_(type), direction_(direction) {
   check_name(name_, "port");
   owner.register_port(*this);
 }

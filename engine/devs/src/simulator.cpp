@@ -10,6 +10,9 @@ namespace scn::devs {
 
 // Indexed 4-ary min-heap of atomics ordered by (t_next, select order). Each atomic knows its
 // slot, so a reschedule of an influencee is a sift in place: O(log n).
+// Indexed 4-ary min-heap of atomics ordered by (t_next, select order). The slot of each
+// atomic is kept in a dense array indexed by its select order, so a sift touches only the
+// heap and that array, never the models, and a reschedule of an influencee is O(log n).
 class Simulator::Scheduler {
  public:
   struct Entry {
@@ -20,40 +23,42 @@ class Simulator::Scheduler {
 
   [[nodiscard]] bool empty() const noexcept { return heap_.empty(); }
   [[nodiscard]] Time top_time() const noexcept { return heap_.empty() ? kInfinity : heap_[0].t; }
-  [[nodiscard]] Atomic* top() const noexcept { return heap_[0].model; }
 
-  // Forgets every entry without touching the models: some may be gone already.
-  void reset() noexcept { heap_.clear(); }
+  // Forgets every entry without touching the models (some may be gone already).
+  void reset(std::size_t n_models) {
+    heap_.clear();
+    slot_.assign(n_models, -1);
+  }
 
   void set(Atomic& a, Time t) {
-    if (a.heap_slot_ < 0) {
-      a.heap_slot_ = static_cast<std::int32_t>(heap_.size());
+    std::int32_t& s = slot_[a.index_];
+    if (s < 0) {
+      s = static_cast<std::int32_t>(heap_.size());
       heap_.push_back(Entry{t, a.index_, &a});
       sift_up(heap_.size() - 1);
       return;
     }
-    auto slot = static_cast<std::size_t>(a.heap_slot_);
-    Entry& e = heap_[slot];
-    const bool earlier = t < e.t;
-    e.t = t;
+    auto i = static_cast<std::size_t>(s);
+    const bool earlier = t < heap_[i].t;
+    heap_[i].t = t;
     if (earlier) {
-      sift_up(slot);
+      sift_up(i);
     } else {
-      sift_down(slot);
+      sift_down(i);
     }
   }
 
-  void erase(Atomic& a) noexcept {
-    if (a.heap_slot_ < 0) return;
-    auto slot = static_cast<std::size_t>(a.heap_slot_);
-    a.heap_slot_ = -1;
+  void erase(const Atomic& a) noexcept {
+    std::int32_t& s = slot_[a.index_];
+    if (s < 0) return;
+    auto i = static_cast<std::size_t>(s);
+    s = -1;
     Entry last = heap_.back();
     heap_.pop_back();
-    if (slot == heap_.size()) return;
-    heap_[slot] = last;
-    last.model->heap_slot_ = static_cast<std::int32_t>(slot);
-    sift_up(slot);
-    sift_down(static_cast<std::size_t>(last.model->heap_slot_));
+    if (i == heap_.size()) return;
+    place(i, last);
+    sift_up(i);
+    sift_down(static_cast<std::size_t>(slot_[last.index]));
   }
 
   Atomic* pop() noexcept {
@@ -68,12 +73,12 @@ class Simulator::Scheduler {
   }
   void place(std::size_t i, const Entry& e) noexcept {
     heap_[i] = e;
-    e.model->heap_slot_ = static_cast<std::int32_t>(i);
+    slot_[e.index] = static_cast<std::int32_t>(i);
   }
   void sift_up(std::size_t i) noexcept {
-    Entry e = heap_[i];
+    const Entry e = heap_[i];
     while (i > 0) {
-      std::size_t p = (i - 1) / 4;
+      const std::size_t p = (i - 1) / 4;
       if (!less(e, heap_[p])) break;
       place(i, heap_[p]);
       i = p;
@@ -81,10 +86,10 @@ class Simulator::Scheduler {
     place(i, e);
   }
   void sift_down(std::size_t i) noexcept {
-    Entry e = heap_[i];
+    const Entry e = heap_[i];
     const std::size_t n = heap_.size();
     for (;;) {
-      std::size_t c = 4 * i + 1;
+      const std::size_t c = 4 * i + 1;
       if (c >= n) break;
       std::size_t best = c;
       const std::size_t end = std::min(c + 4, n);
@@ -99,6 +104,7 @@ class Simulator::Scheduler {
   }
 
   std::vector<Entry> heap_;
+  std::vector<std::int32_t> slot_;  // by select order; -1 when not in the heap
 };
 
 Simulator::Simulator(std::unique_ptr<Coupled> root, Time start)
@@ -120,7 +126,6 @@ void Simulator::detach(Model& m) noexcept {
   if (m.is_atomic()) {
     auto& a = static_cast<Atomic&>(m);
     a.attached_ = false;
-    a.heap_slot_ = -1;
     for (PortBase* p : a.ports_) {
       p->emitted_ = nullptr;
       p->atomic_ = nullptr;
@@ -180,6 +185,7 @@ void Simulator::rebuild_order() {
     for (PortBase* p : a->ports_) {
       p->atomic_ = a;
       if (!p->is_input()) p->emitted_ = &emitted_;
+      p->reserve_bag(1);  // the first message of a step allocates nothing
     }
     a->t_last_ = t_now_;
     const Time ta = a->ta();
@@ -189,13 +195,21 @@ void Simulator::rebuild_order() {
   }
   added_.clear();
   // Everything due goes into the heap (models due at t_now_ included).
-  sched_->reset();
+  sched_->reset(atoms_.size());
   now_.clear();
-  for (Atomic* a : atoms_) a->heap_slot_ = -1;
   for (Atomic* a : atoms_) {
     if (a->t_next_ != kInfinity) sched_->set(*a, a->t_next_);
   }
   ++epoch_;
+  // Routing tables for every source of messages, so that no step pays for them.
+  for (PortBase* p : root_->ports_) {
+    if (p->is_input()) compute_routes(*p);
+  }
+  for (Atomic* a : atoms_) {
+    for (PortBase* p : a->ports_) {
+      if (!p->is_input()) compute_routes(*p);
+    }
+  }
 }
 
 void Simulator::ensure_structure() {
@@ -212,15 +226,15 @@ std::size_t Simulator::atomic_count() {
 // The atomic input ports (and root output ports) reached from p through the couplings.
 void Simulator::compute_routes(PortBase& p) {
   p.routes_.clear();
-  std::vector<PortBase*> stack(p.links_.rbegin(), p.links_.rend());
-  while (!stack.empty()) {
-    PortBase* d = stack.back();
-    stack.pop_back();
+  route_stack_.assign(p.links_.rbegin(), p.links_.rend());
+  while (!route_stack_.empty()) {
+    PortBase* d = route_stack_.back();
+    route_stack_.pop_back();
     Model& o = d->owner();
     if (o.is_atomic() || (&o == root_.get() && !d->is_input())) {
       p.routes_.push_back(d);
     } else {
-      stack.insert(stack.end(), d->links_.rbegin(), d->links_.rend());
+      route_stack_.insert(route_stack_.end(), d->links_.rbegin(), d->links_.rend());
     }
   }
   p.routes_epoch_ = epoch_;
@@ -339,7 +353,9 @@ bool Simulator::step() {
   auto by_index = [](const Atomic* a, const Atomic* b) { return a->index_ < b->index_; };
   const std::vector<Atomic*>* active = &imminent_;
   if (!influenced_.empty()) {
-    std::sort(influenced_.begin(), influenced_.end(), by_index);
+    if (!std::is_sorted(influenced_.begin(), influenced_.end(), by_index)) {
+      std::sort(influenced_.begin(), influenced_.end(), by_index);
+    }
     active_.clear();
     std::merge(imminent_.begin(), imminent_.end(), influenced_.begin(), influenced_.end(),
                std::back_inserter(active_), by_index);

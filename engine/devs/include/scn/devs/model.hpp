@@ -117,7 +117,6 @@ class Atomic : public Model {
   Time t_next_ = kInfinity;
   TransitionCounts counts_;
   std::uint32_t index_ = 0;     // position in the simulator's priority order
-  std::int32_t heap_slot_ = -1; // position in the scheduler, -1 when not scheduled
   bool imminent_ = false;
   bool has_input_ = false;
   bool attached_ = false;       // initialised by a simulator (t_last_, t_next_ valid)

@@ -55,25 +55,28 @@ class PortBase {
   friend class Port;
 
   virtual void clear_bag() noexcept = 0;
+  virtual void reserve_bag(std::size_t n) = 0;
   /// Appends this port's bag to the bag of each port in routes_ (all of the same T) and
   /// appends to `filled` every destination whose bag was empty before.
   virtual void deliver(std::vector<PortBase*>& filled) = 0;
 
-  Model* owner_;
-  std::string name_;
-  PortDirection direction_;
-  std::type_index type_;
-
-  // Couplings that start at this port (EIC from a coupled input, IC/EOC from an output).
-  std::vector<PortBase*> links_;
+  // Hot during a step: read for every message.
   // For atomic output ports and root input ports: the atomic input ports (and root output
-  // ports) reached through the coupling hierarchy. Rebuilt lazily after a structure change.
+  // ports) reached through the coupling hierarchy. Rebuilt after a structure change.
   std::vector<PortBase*> routes_;
-  unsigned long long routes_epoch_ = 0;
   // Where an output port announces that its bag became non-empty (set by the simulator).
   std::vector<PortBase*>* emitted_ = nullptr;
   // The owner when it is an atomic model in a simulation (set by the simulator), else null.
   Atomic* atomic_ = nullptr;
+  unsigned long long routes_epoch_ = 0;
+
+  // Cold: structure.
+  Model* owner_;
+  std::string name_;
+  std::type_index type_;
+  PortDirection direction_;
+  // Couplings that start at this port (EIC from a coupled input, IC/EOC from an output).
+  std::vector<PortBase*> links_;
 };
 
 namespace detail {
@@ -115,6 +118,7 @@ class Port : public PortBase {
 
  private:
   void clear_bag() noexcept final { bag_.clear(); }
+  void reserve_bag(std::size_t n) final { bag_.reserve(n); }
   void deliver(std::vector<PortBase*>& filled) final {
     for (PortBase* r : routes_) {
       auto& dst = static_cast<Port<T>&>(*r);

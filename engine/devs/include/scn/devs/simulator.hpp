@@ -114,6 +114,7 @@ class Simulator {
   std::vector<Atomic*> active_;        // imminents ∪ influencees, in select order
   std::vector<PortBase*> emitted_;     // output ports with values this step
   std::vector<PortBase*> filled_;      // input ports that received values this step
+  std::vector<PortBase*> route_stack_; // scratch for compute_routes
   std::vector<Atomic*> added_;         // attached during the run, not yet initialised
   std::vector<PendingOp> pending_;
   std::vector<std::unique_ptr<Model>> retired_;
