@@ -248,6 +248,13 @@ Time Simulator::next_time() {
   return t;
 }
 
+Time Simulator::horizon() const noexcept {
+  if (!pending_.empty() || !now_.empty()) return t_now_;
+  Time t = sched_->top_time();
+  if (!inputs_.empty()) t = std::min(t, inputs_.front().time);
+  return t;
+}
+
 void Simulator::schedule_input_fn(Time t, PortBase& root_port, std::function<void()> push) {
   if (&root_port.owner() != root_.get() || !root_port.is_input()) {
     throw CouplingError("schedule_input: '" + root_port.full_name() +
@@ -264,9 +271,9 @@ void Simulator::schedule_input_fn(Time t, PortBase& root_port, std::function<voi
 }
 
 void Simulator::reschedule(Atomic& a, Time t) {
+  a.t_last_ = t;  // before ta(): a model may compute its advance from last_time()
   const Time ta = a.ta();
   check_ta(a, ta);
-  a.t_last_ = t;
   a.t_next_ = t + ta;
   if (a.t_next_ == t) {
     sched_->erase(a);

@@ -61,6 +61,13 @@ class Simulator {
   /// Time of the next step, kInfinity when everything is passive and no input is scheduled.
   [[nodiscard]] Time next_time();
 
+  /// The earliest time at which a model other than those still to transition in the current
+  /// step can change state: the next scheduled event or input, or time() while structure
+  /// changes are pending. Called from the transition of the model last in select order, it
+  /// is the next event time of all the others (the Integrator uses it to integrate exactly
+  /// up to the next discrete event).
+  [[nodiscard]] Time horizon() const noexcept;
+
   /// Executes one step; false (and nothing happens) when next_time() is +inf.
   bool step();
   /// Steps while next_time() <= t_end; afterwards time() is t_end unless nothing is left.
