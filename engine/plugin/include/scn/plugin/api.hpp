@@ -1,0 +1,134 @@
+#pragma once
+// The plug-in API: what an actor kind or a force module implements, and the registry a
+// plug-in library fills from its one registration entry point.
+//
+// An actor kind supplies the behaviour the Actor model calls (Ku and Ha 2016, 4.3.2):
+//   begin()  WAIT → ACT     the action starts: take over the target
+//   act()    ACT → CHECK    Act(): apply the action for the step that just ended
+//   check()  ACT → CHECK    Check(): kind-specific completion (the scenario's `until` is
+//                           evaluated by the runtime and ends the action as well)
+//   end()    SEND → END     release the target (done or interrupted)
+// A force module supplies a force element of the World (reads the state, adds wrenches or
+// joint forces), created with checked settings.
+//
+// Objects created through Registry::create_* keep their library loaded while they live.
+
+#include <array>
+#include <functional>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scn/mbd/world.hpp"
+#include "scn/plugin/manifest.hpp"
+
+namespace scn::mbd {
+class Wire;
+}
+
+namespace scn::plugin {
+
+/// Bumped whenever a type in this header changes layout or meaning. A library built against
+/// another version is refused with both numbers named.
+inline constexpr int kAbiVersion = 1;
+
+/// A user error in a setting or a target (the message names the setting and says what to do).
+class SettingError final : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A point on a body (or on the ground), resolved by the runtime from a reference "Body.point".
+struct PointRef {
+  mbd::BodyRef body;                     // ground when body.is_ground()
+  std::array<double, 3> position{0, 0, 0};  // in the body's frame (world for the ground) [m]
+};
+
+/// The settings of one use (an action, a force module), SI, checked against the manifest,
+/// with defaults filled in.
+class Settings {
+ public:
+  struct Value {
+    ValueKind kind = ValueKind::quantity;
+    double number = 0.0;
+    std::array<double, 3> vector{0, 0, 0};
+    std::string text;      // symbol, or the reference as written
+    PointRef point;        // reference to a body point
+    mbd::BodyRef body;     // reference to a body
+  };
+  void set(std::string name, Value v) { values_[std::move(name)] = std::move(v); }
+  [[nodiscard]] bool has(std::string_view name) const { return values_.find(name) != values_.end(); }
+  [[nodiscard]] const Value& get(std::string_view name) const {
+    auto it = values_.find(name);
+    if (it == values_.end()) throw SettingError("setting '" + std::string(name) + "' is not given");
+    return it->second;
+  }
+  [[nodiscard]] double number(std::string_view name) const { return get(name).number; }
+  [[nodiscard]] double number_or(std::string_view name, double fallback) const {
+    return has(name) ? get(name).number : fallback;
+  }
+  [[nodiscard]] const std::map<std::string, Value, std::less<>>& all() const { return values_; }
+
+ private:
+  std::map<std::string, Value, std::less<>> values_;
+};
+
+/// What an action or a force module acts on, resolved in the World.
+struct Target {
+  TargetKind kind = TargetKind::none;
+  std::string name;
+  int multibody = -1;       // joint and body targets
+  int joint = -1;           // joint index in its multibody
+  mbd::BodyRef body;        // body targets
+  mbd::Wire* wire = nullptr;  // wire targets
+};
+
+/// The world as an actor sees it during one call.
+class ActorContext {
+ public:
+  virtual ~ActorContext() = default;
+  [[nodiscard]] virtual mbd::World& world() = 0;
+  [[nodiscard]] virtual double time() const = 0;
+  /// The system changed discontinuously now (a jump in L0, a force switched): restarts
+  /// multistep integrators and re-factors implicit ones.
+  virtual void discontinuity() = 0;
+};
+
+class ActorBehaviour {
+ public:
+  virtual ~ActorBehaviour() = default;
+  void begin(ActorContext& c) { do_begin(c); }
+  void act(ActorContext& c, double dt) { do_act(c, dt); }
+  [[nodiscard]] bool check(ActorContext& c) { return do_check(c); }
+  void end(ActorContext& c, bool interrupted) { do_end(c, interrupted); }
+
+ private:
+  virtual void do_begin(ActorContext&) {}
+  virtual void do_act(ActorContext& c, double dt) = 0;
+  virtual bool do_check(ActorContext&) { return false; }
+  virtual void do_end(ActorContext&, bool /*interrupted*/) {}
+};
+
+class ActorKind {
+ public:
+  virtual ~ActorKind() = default;
+  [[nodiscard]] virtual const ActorManifest& manifest() const = 0;
+  /// One behaviour per action. The world is built, the target resolved, settings checked.
+  [[nodiscard]] virtual std::unique_ptr<ActorBehaviour> create(mbd::World& world, const Target& target,
+                                                               const Settings& settings) const = 0;
+};
+
+class ForceModuleKind {
+ public:
+  virtual ~ForceModuleKind() = default;
+  [[nodiscard]] virtual const ForceModuleManifest& manifest() const = 0;
+  /// One force element per use; throws SettingError for settings it cannot accept.
+  [[nodiscard]] virtual std::unique_ptr<mbd::ForceElement> create(const mbd::World& world, const std::string& instance,
+                                                                  const Target& target,
+                                                                  const Settings& settings) const = 0;
+};
+
+}  // namespace scn::plugin
