@@ -1,0 +1,147 @@
+#pragma once
+// Spatial (6D) algebra after Featherstone, "Rigid Body Dynamics Algorithms" (2008), ch. 2.
+//
+// Motion vectors m = [ω; v] (rad/s; m/s) and force vectors f = [n; f] (N·m; N), angular part
+// first, both expressed in a stated frame and taken about that frame's origin.
+// A Plücker transform X = B_X_A maps motion coordinates of frame A to frame B:
+//   X m = [E ω; E (v − r × ω)],   X* f = [E (n − r × f); E f]
+// where E rotates A coordinates into B coordinates and r is B's origin in A coordinates (m).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace scn::mbd {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+/// Skew matrix: skew(a) b = a × b.
+inline Mat3 skew(const Vec3& a) {
+  Mat3 s;
+  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return s;
+}
+
+/// Motion cross product m × n (Featherstone crm(m) n).
+inline Vec6 cross_motion(const Vec6& m, const Vec6& n) {
+  const Vec3 w = m.head<3>(), v = m.tail<3>(), nw = n.head<3>(), nv = n.tail<3>();
+  Vec6 out;
+  out.head<3>() = w.cross(nw);
+  out.tail<3>() = w.cross(nv) + v.cross(nw);
+  return out;
+}
+
+/// Force cross product m ×* f (Featherstone crf(m) f).
+inline Vec6 cross_force(const Vec6& m, const Vec6& f) {
+  const Vec3 w = m.head<3>(), v = m.tail<3>(), n = f.head<3>(), ff = f.tail<3>();
+  Vec6 out;
+  out.head<3>() = w.cross(n) + v.cross(ff);
+  out.tail<3>() = w.cross(ff);
+  return out;
+}
+
+/// Plücker transform B_X_A stored as (E, r); see the header comment.
+struct Transform {
+  Mat3 E = Mat3::Identity();
+  Vec3 r = Vec3::Zero();
+
+  static Transform identity() { return {}; }
+
+  /// X m: motion from A to B coordinates.
+  Vec6 apply_motion(const Vec6& m) const {
+    Vec6 out;
+    out.head<3>().noalias() = E * m.head<3>();
+    out.tail<3>().noalias() = E * (m.tail<3>() - r.cross(m.head<3>()));
+    return out;
+  }
+  /// X* f: force from A to B coordinates.
+  Vec6 apply_force(const Vec6& f) const {
+    Vec6 out;
+    out.head<3>().noalias() = E * (f.head<3>() - r.cross(f.tail<3>()));
+    out.tail<3>().noalias() = E * f.tail<3>();
+    return out;
+  }
+  /// X⁻¹ m: motion from B back to A coordinates.
+  Vec6 inverse_motion(const Vec6& m) const {
+    Vec6 out;
+    out.head<3>().noalias() = E.transpose() * m.head<3>();
+    out.tail<3>().noalias() = E.transpose() * m.tail<3>();
+    out.tail<3>() += r.cross(out.head<3>());
+    return out;
+  }
+  /// Xᵀ f = (X*)⁻¹ f: force from B back to A coordinates.
+  Vec6 inverse_force(const Vec6& f) const {
+    Vec6 out;
+    out.tail<3>().noalias() = E.transpose() * f.tail<3>();
+    out.head<3>().noalias() = E.transpose() * f.head<3>();
+    out.head<3>() += r.cross(out.tail<3>());
+    return out;
+  }
+  /// (C_X_B) ∘ (B_X_A) = C_X_A, with *this = C_X_B.
+  Transform operator*(const Transform& b_from_a) const {
+    Transform out;
+    out.E.noalias() = E * b_from_a.E;
+    out.r = b_from_a.r;
+    out.r.noalias() += b_from_a.E.transpose() * r;
+    return out;
+  }
+  Transform inverse() const {
+    Transform out;
+    out.E = E.transpose();
+    out.r.noalias() = -(E * r);
+    return out;
+  }
+  /// Dense 6×6 motion matrix (for tests and the mass matrix).
+  Mat6 motion_matrix() const {
+    Mat6 X = Mat6::Zero();
+    X.topLeftCorner<3, 3>() = E;
+    X.bottomRightCorner<3, 3>() = E;
+    X.bottomLeftCorner<3, 3>().noalias() = -E * skew(r);
+    return X;
+  }
+};
+
+/// Spatial inertia of a rigid body about a frame origin, in that frame:
+///   I = [Ī + m ĉĉᵀ, m ĉ; m ĉᵀ, m 1]   (ĉ = skew(c), Ī about the centre of mass, kg·m²).
+inline Mat6 spatial_inertia(double mass, const Vec3& com, const Mat3& inertia_com) {
+  Mat6 I;
+  const Mat3 c = skew(com);
+  I.topLeftCorner<3, 3>() = inertia_com + mass * c * c.transpose();
+  I.topRightCorner<3, 3>() = mass * c;
+  I.bottomLeftCorner<3, 3>() = mass * c.transpose();
+  I.bottomRightCorner<3, 3>() = mass * Mat3::Identity();
+  return I;
+}
+
+/// Xᵀ M X for a symmetric 6×6 M (articulated or composite inertia carried from child B to
+/// parent A), with X = B_X_A. Block form: X = diag(E, E) · [1 0; −r̂ 1].
+inline Mat6 transform_inertia_to_parent(const Transform& X, const Mat6& M) {
+  const Mat3 A = X.E.transpose() * M.topLeftCorner<3, 3>() * X.E;
+  const Mat3 B = X.E.transpose() * M.topRightCorner<3, 3>() * X.E;
+  const Mat3 C = X.E.transpose() * M.bottomRightCorner<3, 3>() * X.E;
+  const Mat3 rx = skew(X.r);
+  // N = [A B; Bᵀ C];  Tᵀ N T with T = [1 0; −r̂ 1].
+  const Mat3 Bt_minus_Crx = B.transpose() - C * rx;
+  Mat6 out;
+  out.topLeftCorner<3, 3>() = A - B * rx + rx * Bt_minus_Crx;
+  out.topRightCorner<3, 3>() = B + rx * C;
+  out.bottomLeftCorner<3, 3>() = Bt_minus_Crx;
+  out.bottomRightCorner<3, 3>() = C;
+  return out;
+}
+
+/// Rotation about z by angle a (rad), active: maps child coordinates to parent coordinates.
+inline Mat3 rot_z(double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  Mat3 R;
+  R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  return R;
+}
+
+/// Rotation matrix of a unit quaternion stored as (w, x, y, z), Hamilton convention.
+inline Mat3 quat_to_matrix(double w, double x, double y, double z) {
+  return Eigen::Quaterniond(w, x, y, z).toRotationMatrix();
+}
+
+}  // namespace scn::mbd

@@ -1,0 +1,168 @@
+#pragma once
+// World: several multibodies (separate trees) plus force elements, seen as one system.
+//
+// State layout: x = [q; v], q = [q_0; q_1; …] and v = [v_0; v_1; …] stacked per multibody in
+// the order they were added (offsets from q_offset / v_offset). First-order view
+//   ẋ = f(t, x) = [G(q) v; q̈(t, q, v)]
+// and second-order view M(q) q̈ + F(t, q, v) = 0 with F = C(q, v) − τ(t, q, v) − Σ Jᵀ f_ext.
+//
+// Evaluation pipeline (World::accelerations):
+//   kinematics  (q, v)                     => poses, body velocities
+//   forces      (t, poses, velocities)     => body wrenches f_ext, joint forces τ
+//   dynamics    (f_ext, τ)                 => q̈            (ABA per multibody)
+// Nothing is allocated during an evaluation.
+#include <scn/mbd/algorithms.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace scn::mbd {
+
+/// A body of the world: multibody index and body index, or the ground (multibody −1).
+struct BodyRef {
+  int multibody = -1;
+  int body = -1;
+  static BodyRef ground() { return {}; }
+  bool is_ground() const { return multibody < 0; }
+};
+
+class World;
+
+/// Collects the forces of one evaluation. Points and forces in world coordinates unless the
+/// name says otherwise. Wrenches on the ground are ignored.
+class ForceAccumulator final {
+ public:
+  /// Force F (N, world axes) applied at world point p (m) on a body.
+  void add_force_at_world_point(BodyRef b, const Vec3& F, const Vec3& p);
+  /// Force F (N, world axes) applied at a point given in the body's user frame.
+  void add_force_at_body_point(BodyRef b, const Vec3& F, const Vec3& p_user);
+  /// Couple (N·m, world axes) on a body.
+  void add_world_torque(BodyRef b, const Vec3& n);
+  /// Spatial force [n; f] in the body's internal frame about its origin (for force elements
+  /// that work in body coordinates; see Model::to_internal).
+  void add_internal_wrench(BodyRef b, const Vec6& f);
+  /// Generalized force on velocity coordinate k of a joint (N·m or N).
+  void add_joint_force(int multibody, int joint, int k, double value);
+
+ private:
+  friend class World;
+  World* world_ = nullptr;
+};
+
+/// A force element: reads the world's kinematic state and adds wrenches or joint forces.
+/// Public non-virtual calls, private virtual hooks; leaf classes are final.
+class ForceElement {
+ public:
+  explicit ForceElement(std::string name) : name_(std::move(name)) {}
+  virtual ~ForceElement() = default;
+  ForceElement(const ForceElement&) = delete;
+  ForceElement& operator=(const ForceElement&) = delete;
+
+  const std::string& name() const { return name_; }
+  bool enabled() const { return enabled_; }
+  /// Switching an element is a discontinuity: tell the integrator (Integrator::notify_discontinuity).
+  void set_enabled(bool on) { enabled_ = on; }
+
+  /// Adds this element's forces at time t (s); the world's kinematics are current.
+  void apply(const World& w, double t, ForceAccumulator& acc) {
+    if (enabled_) do_apply(w, t, acc);
+  }
+  /// Potential energy stored in the element (J), for energy checks; 0 if not conservative.
+  double potential_energy(const World& w, double t) const { return enabled_ ? do_potential_energy(w, t) : 0.0; }
+
+ private:
+  virtual void do_apply(const World& w, double t, ForceAccumulator& acc) = 0;
+  virtual double do_potential_energy(const World&, double) const { return 0.0; }
+  std::string name_;
+  bool enabled_ = true;
+};
+
+class World final {
+ public:
+  World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Adds a multibody; returns its index. Invalidates nothing but must precede integration.
+  int add_multibody(const Model& model);
+  /// Adds a force element; the world owns it. Returns a reference valid for the world's life.
+  template <class T>
+  T& add_force(std::unique_ptr<T> element) {
+    T& ref = *element;
+    forces_.push_back(std::move(element));
+    return ref;
+  }
+
+  int num_multibodies() const { return static_cast<int>(models_.size()); }
+  const Model& model(int mb) const { return *models_[mb]; }
+  const Data& data(int mb) const { return *data_[mb]; }
+  int multibody_index(const std::string& name) const;
+  BodyRef body(const std::string& multibody, const std::string& body) const;
+  int num_forces() const { return static_cast<int>(forces_.size()); }
+  ForceElement& force(int k) { return *forces_[k]; }
+  const ForceElement& force(int k) const { return *forces_[k]; }
+  /// Force element by name; throws std::invalid_argument if unknown.
+  ForceElement& force(const std::string& name);
+
+  int nq() const { return nq_; }
+  int nv() const { return nv_; }
+  int nx() const { return nq_ + nv_; }
+  int q_offset(int mb) const { return q_off_[mb]; }
+  int v_offset(int mb) const { return v_off_[mb]; }
+  /// Neutral configuration and zero velocity.
+  VecX initial_state() const;
+  /// Writes a joint's position coordinates (size joint_nq) into x.
+  void set_joint_position(VecRef x, int mb, int joint, ConstVecRef value) const;
+  void set_joint_velocity(VecRef x, int mb, int joint, ConstVecRef value) const;
+
+  // ---- inputs (drives and actors) ----
+  /// Generalized-force input of a joint coordinate (N·m or N), held until changed.
+  void set_joint_input(int mb, int joint, int k, double value);
+  double joint_input(int mb, int joint, int k) const;
+  void clear_joint_inputs();
+
+  // ---- evaluation ----
+  /// Kinematics and force elements at (t, x): afterwards data(), observables and every
+  /// element's reported values refer to this state.
+  void update(double t, ConstVecRef x);
+  /// ẋ = f(t, x) (size nx).
+  void rhs(double t, ConstVecRef x, VecRef xdot);
+  /// q̈ (size nv) at (t, x); also leaves kinematics, forces and body accelerations current.
+  void accelerations(double t, ConstVecRef x, VecRef qdd);
+  /// Joint-space mass matrix (block diagonal over multibodies), nv × nv.
+  void mass_matrix(ConstVecRef q, Eigen::Ref<MatX> M);
+  /// F(t, q, v) = C(q, v) − τ − Σ Jᵀ f_ext (size nv), so that M q̈ + F = 0.
+  void generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F);
+  /// q ⊕ dv on the manifold (size nq from nq, nv).
+  void integrate_configuration(ConstVecRef q, ConstVecRef dv, VecRef q_out) const;
+  /// Re-normalises quaternions in x.
+  void normalize(VecRef x) const;
+
+  // ---- observables (after update / rhs / accelerations) ----
+  double time() const { return t_; }
+  double kinetic_energy() const;
+  /// Σ potential energies of the force elements (gravity, springs) (J).
+  double potential_energy() const;
+  Mat3 body_rotation(BodyRef b) const;
+  Vec3 body_position(BodyRef b) const;
+  /// Euler angles (roll, pitch, yaw) of the body's user frame, z-y′-x″ (see euler_zyx).
+  Vec3 body_euler_angles(BodyRef b) const { return euler_zyx(body_rotation(b)); }
+  Vec3 point_position(BodyRef b, const Vec3& p_user) const;
+  Vec3 point_velocity(BodyRef b, const Vec3& p_user) const;
+
+ private:
+  friend class ForceAccumulator;
+  void evaluate_forces(double t, ConstVecRef x);
+  std::vector<std::unique_ptr<Model>> models_;
+  std::vector<std::unique_ptr<Data>> data_;
+  std::vector<std::unique_ptr<ForceElement>> forces_;
+  std::vector<int> q_off_, v_off_;
+  int nq_ = 0, nv_ = 0;
+  VecX tau_input_;   ///< joint inputs, size nv
+  VecX tau_;         ///< inputs + damping + element joint forces, size nv
+  ForceAccumulator acc_;
+  double t_ = 0.0;
+};
+
+}  // namespace scn::mbd

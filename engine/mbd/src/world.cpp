@@ -1,0 +1,237 @@
+#include <scn/mbd/world.hpp>
+
+#include <stdexcept>
+
+namespace scn::mbd {
+
+// ---- ForceAccumulator ----
+
+void ForceAccumulator::add_internal_wrench(BodyRef b, const Vec6& f) {
+  if (b.is_ground()) return;
+  world_->data_[b.multibody]->fext[b.body] += f;
+}
+
+void ForceAccumulator::add_force_at_world_point(BodyRef b, const Vec3& F, const Vec3& p) {
+  if (b.is_ground()) return;
+  const Data& d = *world_->data_[b.multibody];
+  const Mat3& R = d.R[b.body];
+  Vec6 f;
+  f.tail<3>() = R.transpose() * F;
+  const Vec3 x = R.transpose() * (p - d.p[b.body]);
+  f.head<3>() = x.cross(f.tail<3>());
+  world_->data_[b.multibody]->fext[b.body] += f;
+}
+
+void ForceAccumulator::add_force_at_body_point(BodyRef b, const Vec3& F, const Vec3& p_user) {
+  if (b.is_ground()) return;
+  const Data& d = *world_->data_[b.multibody];
+  const Vec3 x = world_->models_[b.multibody]->to_internal(b.body, p_user);
+  Vec6 f;
+  f.tail<3>() = d.R[b.body].transpose() * F;
+  f.head<3>() = x.cross(f.tail<3>());
+  world_->data_[b.multibody]->fext[b.body] += f;
+}
+
+void ForceAccumulator::add_world_torque(BodyRef b, const Vec3& n) {
+  if (b.is_ground()) return;
+  Vec6 f = Vec6::Zero();
+  f.head<3>() = world_->data_[b.multibody]->R[b.body].transpose() * n;
+  world_->data_[b.multibody]->fext[b.body] += f;
+}
+
+void ForceAccumulator::add_joint_force(int mb, int joint, int k, double value) {
+  world_->tau_(world_->v_off_[mb] + world_->models_[mb]->idx_v(joint) + k) += value;
+}
+
+// ---- World ----
+
+World::World() { acc_.world_ = this; }
+
+int World::add_multibody(const Model& model) {
+  for (const auto& m : models_)
+    if (!model.name().empty() && m->name() == model.name())
+      throw ModelError("multibody '" + model.name() + "': defined twice in the world");
+  models_.push_back(std::make_unique<Model>(model));
+  data_.push_back(std::make_unique<Data>(*models_.back()));
+  q_off_.push_back(nq_);
+  v_off_.push_back(nv_);
+  nq_ += model.nq();
+  nv_ += model.nv();
+  tau_input_ = VecX::Zero(nv_);
+  tau_ = VecX::Zero(nv_);
+  return static_cast<int>(models_.size()) - 1;
+}
+
+int World::multibody_index(const std::string& name) const {
+  for (int k = 0; k < num_multibodies(); ++k)
+    if (models_[k]->name() == name) return k;
+  throw ModelError("world: unknown multibody '" + name + "'");
+}
+
+BodyRef World::body(const std::string& multibody, const std::string& body) const {
+  if (multibody.empty() || multibody == "world") return BodyRef::ground();
+  const int mb = multibody_index(multibody);
+  return {mb, models_[mb]->body_index(body)};
+}
+
+ForceElement& World::force(const std::string& name) {
+  for (auto& f : forces_)
+    if (f->name() == name) return *f;
+  throw std::invalid_argument("world: unknown force element '" + name + "'");
+}
+
+VecX World::initial_state() const {
+  VecX x = VecX::Zero(nx());
+  for (int k = 0; k < num_multibodies(); ++k) x.segment(q_off_[k], models_[k]->nq()) = models_[k]->neutral();
+  return x;
+}
+
+void World::set_joint_position(VecRef x, int mb, int joint, ConstVecRef value) const {
+  const Model& m = *models_[mb];
+  if (value.size() != m.joint_nq(joint))
+    throw std::invalid_argument("joint '" + m.joint_name(joint) + "': position needs " +
+                                std::to_string(m.joint_nq(joint)) + " values");
+  x.segment(q_off_[mb] + m.idx_q(joint), value.size()) = value;
+}
+
+void World::set_joint_velocity(VecRef x, int mb, int joint, ConstVecRef value) const {
+  const Model& m = *models_[mb];
+  if (value.size() != m.joint_nv(joint))
+    throw std::invalid_argument("joint '" + m.joint_name(joint) + "': velocity needs " +
+                                std::to_string(m.joint_nv(joint)) + " values");
+  x.segment(nq_ + v_off_[mb] + m.idx_v(joint), value.size()) = value;
+}
+
+void World::set_joint_input(int mb, int joint, int k, double value) {
+  tau_input_(v_off_[mb] + models_[mb]->idx_v(joint) + k) = value;
+}
+
+double World::joint_input(int mb, int joint, int k) const {
+  return tau_input_(v_off_[mb] + models_[mb]->idx_v(joint) + k);
+}
+
+void World::clear_joint_inputs() { tau_input_.setZero(); }
+
+void World::evaluate_forces(double t, ConstVecRef x) {
+  t_ = t;
+  for (int k = 0; k < num_multibodies(); ++k) {
+    const Model& m = *models_[k];
+    Data& d = *data_[k];
+    forward_kinematics(m, d, x.segment(q_off_[k], m.nq()), x.segment(nq_ + v_off_[k], m.nv()));
+    for (auto& f : d.fext) f.setZero();
+    // Inputs and joint damping τ = τ_in − b·v.
+    for (int i = 0; i < m.num_bodies(); ++i) {
+      const double b = m.joint_damping(i);
+      for (int j = 0; j < m.joint_nv(i); ++j) {
+        const int iv = v_off_[k] + m.idx_v(i) + j;
+        tau_(iv) = tau_input_(iv) - b * x(nq_ + iv);
+      }
+    }
+  }
+  for (auto& f : forces_) f->apply(*this, t, acc_);
+}
+
+void World::update(double t, ConstVecRef x) { evaluate_forces(t, x); }
+
+void World::accelerations(double t, ConstVecRef x, VecRef qdd) {
+  evaluate_forces(t, x);
+  for (int k = 0; k < num_multibodies(); ++k) {
+    const Model& m = *models_[k];
+    Data& d = *data_[k];
+    aba_after_kinematics(m, d, tau_.segment(v_off_[k], m.nv()));
+    qdd.segment(v_off_[k], m.nv()) = d.qdd;
+  }
+}
+
+void World::rhs(double t, ConstVecRef x, VecRef xdot) {
+  accelerations(t, x, xdot.tail(nv_));
+  for (int k = 0; k < num_multibodies(); ++k) {
+    const Model& m = *models_[k];
+    qdot_from_v(m, x.segment(q_off_[k], m.nq()), x.segment(nq_ + v_off_[k], m.nv()),
+                xdot.segment(q_off_[k], m.nq()));
+  }
+}
+
+void World::mass_matrix(ConstVecRef q, Eigen::Ref<MatX> M) {
+  M.setZero();
+  for (int k = 0; k < num_multibodies(); ++k) {
+    const Model& m = *models_[k];
+    Data& d = *data_[k];
+    crba(m, d, q.segment(q_off_[k], m.nq()));
+    M.block(v_off_[k], v_off_[k], m.nv(), m.nv()) = d.M;
+  }
+}
+
+void World::generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F) {
+  // Forces need x = [q; v] contiguous only through segments, so evaluate per multibody.
+  t_ = t;
+  for (int k = 0; k < num_multibodies(); ++k) {
+    const Model& m = *models_[k];
+    Data& d = *data_[k];
+    forward_kinematics(m, d, q.segment(q_off_[k], m.nq()), v.segment(v_off_[k], m.nv()));
+    for (auto& f : d.fext) f.setZero();
+    for (int i = 0; i < m.num_bodies(); ++i)
+      for (int j = 0; j < m.joint_nv(i); ++j) {
+        const int iv = v_off_[k] + m.idx_v(i) + j;
+        tau_(iv) = tau_input_(iv) - m.joint_damping(i) * v(iv);
+      }
+  }
+  for (auto& f : forces_) f->apply(*this, t, acc_);
+  for (int k = 0; k < num_multibodies(); ++k) {
+    const Model& m = *models_[k];
+    Data& d = *data_[k];
+    // rnea recomputes kinematics with q̈ = 0: C(q, v) − Jᵀ f_ext.
+    d.qdd.setZero();
+    rnea(m, d, q.segment(q_off_[k], m.nq()), v.segment(v_off_[k], m.nv()), d.qdd);
+    F.segment(v_off_[k], m.nv()) = d.tau - tau_.segment(v_off_[k], m.nv());
+  }
+}
+
+void World::integrate_configuration(ConstVecRef q, ConstVecRef dv, VecRef q_out) const {
+  for (int k = 0; k < num_multibodies(); ++k) {
+    const Model& m = *models_[k];
+    mbd::integrate(m, q.segment(q_off_[k], m.nq()), dv.segment(v_off_[k], m.nv()),
+                   q_out.segment(q_off_[k], m.nq()));
+  }
+}
+
+void World::normalize(VecRef x) const {
+  for (int k = 0; k < num_multibodies(); ++k) {
+    const Model& m = *models_[k];
+    mbd::normalize(m, x.segment(q_off_[k], m.nq()));
+  }
+}
+
+double World::kinetic_energy() const {
+  double T = 0.0;
+  for (int k = 0; k < num_multibodies(); ++k) T += mbd::kinetic_energy(*models_[k], *data_[k]);
+  return T;
+}
+
+double World::potential_energy() const {
+  double V = 0.0;
+  for (const auto& f : forces_) V += f->potential_energy(*this, t_);
+  return V;
+}
+
+Mat3 World::body_rotation(BodyRef b) const {
+  if (b.is_ground()) return Mat3::Identity();
+  return mbd::body_rotation(*models_[b.multibody], *data_[b.multibody], b.body);
+}
+
+Vec3 World::body_position(BodyRef b) const {
+  if (b.is_ground()) return Vec3::Zero();
+  return mbd::body_origin(*models_[b.multibody], *data_[b.multibody], b.body);
+}
+
+Vec3 World::point_position(BodyRef b, const Vec3& p_user) const {
+  if (b.is_ground()) return p_user;
+  return mbd::point_position(*models_[b.multibody], *data_[b.multibody], b.body, p_user);
+}
+
+Vec3 World::point_velocity(BodyRef b, const Vec3& p_user) const {
+  if (b.is_ground()) return Vec3::Zero();
+  return mbd::point_velocity(*models_[b.multibody], *data_[b.multibody], b.body, p_user);
+}
+
+}  // namespace scn::mbd
