@@ -5,3 +5,5 @@ scn_add_library(scn_solve
   DEPS scn_mbd
   PRIVATE_DEPS SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
                SUNDIALS::sunlinsoldense)
+# GCC 12 reports false maybe-uninitialized inside Eigen's AVX-512 kernels at -O3 -march=native.
+target_compile_options(scn_solve PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

@@ -58,7 +58,18 @@ void forward_kinematics(const Model& m, Data& d, ConstVecRef q, ConstVecRef v) {
   for (int i = 0; i < n; ++i) {
     const JointType t = m.joint_type(i);
     const int lam = m.parent(i);
-    d.X[i] = joint_transform(t, q.data() + m.idx_q(i)) * m.tree_transform(i);
+    if (t == JointType::revolute) {
+      // X = Rz(θ)ᵀ ∘ X_tree: rotate the rows of E_tree, r unchanged.
+      const Transform& T = m.tree_transform(i);
+      const double cq = std::cos(q(m.idx_q(i))), sq = std::sin(q(m.idx_q(i)));
+      Transform& Xi = d.X[i];
+      Xi.E.row(0) = cq * T.E.row(0) + sq * T.E.row(1);
+      Xi.E.row(1) = cq * T.E.row(1) - sq * T.E.row(0);
+      Xi.E.row(2) = T.E.row(2);
+      Xi.r = T.r;
+    } else {
+      d.X[i] = joint_transform(t, q.data() + m.idx_q(i)) * m.tree_transform(i);
+    }
     const Transform& X = d.X[i];
     Vec6 vJ = Vec6::Zero();
     int ns = 0;

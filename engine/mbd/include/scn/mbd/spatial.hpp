@@ -115,18 +115,32 @@ inline Mat6 spatial_inertia(double mass, const Vec3& com, const Mat3& inertia_co
 }
 
 /// Xᵀ M X for a symmetric 6×6 M (articulated or composite inertia carried from child B to
-/// parent A), with X = B_X_A. Block form: X = diag(E, E) · [1 0; −r̂ 1].
+/// parent A), with X = B_X_A. Block form X = diag(E, E)·[1 0; −r̂ 1]; with N = [A B; Bᵀ C] the
+/// rotated blocks (A, C symmetric) and T = B + r̂C the result is [A − B r̂ + r̂ Tᵀ, T; Tᵀ, C].
 inline Mat6 transform_inertia_to_parent(const Transform& X, const Mat6& M) {
-  const Mat3 A = X.E.transpose() * M.topLeftCorner<3, 3>() * X.E;
-  const Mat3 B = X.E.transpose() * M.topRightCorner<3, 3>() * X.E;
-  const Mat3 C = X.E.transpose() * M.bottomRightCorner<3, 3>() * X.E;
-  const Mat3 rx = skew(X.r);
-  // N = [A B; Bᵀ C];  Tᵀ N T with T = [1 0; −r̂ 1].
-  const Mat3 Bt_minus_Crx = B.transpose() - C * rx;
+  const Mat3& E = X.E;
+  const Vec3& r = X.r;
+  Mat3 Y;
+  Y.noalias() = M.topLeftCorner<3, 3>() * E;
+  Mat3 A;
+  A.noalias() = E.transpose() * Y;
+  Y.noalias() = M.topRightCorner<3, 3>() * E;
+  Mat3 B;
+  B.noalias() = E.transpose() * Y;
+  Y.noalias() = M.bottomRightCorner<3, 3>() * E;
+  Mat3 C;
+  C.noalias() = E.transpose() * Y;
   Mat6 out;
-  out.topLeftCorner<3, 3>() = A - B * rx + rx * Bt_minus_Crx;
-  out.topRightCorner<3, 3>() = B + rx * C;
-  out.bottomLeftCorner<3, 3>() = Bt_minus_Crx;
+  // T = B + r̂ C (column-wise r × c_j).
+  Mat3 T;
+  for (int j = 0; j < 3; ++j) T.col(j) = B.col(j) + r.cross(C.col(j));
+  // A − B r̂: row i of B r̂ is (b_i × r)ᵀ.  r̂ Tᵀ: column j is r × (row j of T)ᵀ.
+  Mat3 TL;
+  for (int i = 0; i < 3; ++i) TL.row(i) = A.row(i) - B.row(i).cross(r.transpose());
+  for (int j = 0; j < 3; ++j) TL.col(j) += r.cross(T.row(j).transpose());
+  out.topLeftCorner<3, 3>() = TL;
+  out.topRightCorner<3, 3>() = T;
+  out.bottomLeftCorner<3, 3>() = T.transpose();
   out.bottomRightCorner<3, 3>() = C;
   return out;
 }
