@@ -231,7 +231,7 @@ Hht::Hht(DynamicSystem& sys, const IntegratorOptions& opt) : FixedStep("hht", sy
   gamma_ = 0.5 - alpha_;
   beta_ = 0.25 * (1.0 - alpha_) * (1.0 - alpha_);
   const int nq = sys.nq(), nv = sys.nv();
-  a_ = VecX::Zero(nv); a0_ = VecX::Zero(nv); anew_ = VecX::Zero(nv); da_ = VecX::Zero(nv);
+  a_ = VecX::Zero(nv); a0_ = VecX::Zero(nv); qdd_ = VecX::Zero(nv); qdd0_ = VecX::Zero(nv); acc_ = VecX::Zero(nv); anew_ = VecX::Zero(nv); da_ = VecX::Zero(nv);
   Fn_ = VecX::Zero(nv); F1_ = VecX::Zero(nv); Fp_ = VecX::Zero(nv); r_ = VecX::Zero(nv);
   dq_ = VecX::Zero(nv); vp_ = VecX::Zero(nv); q1_ = VecX::Zero(nq); v1_ = VecX::Zero(nv); qp_ = VecX::Zero(nq);
   xdot_ = VecX::Zero(nq + nv);
@@ -243,11 +243,18 @@ void Hht::on_reset() {
   // Consistent accelerations at the (re)start: the system may have changed discontinuously.
   sys_.rhs(t_, x_, xdot_);
   ++stats_.rhs_evaluations;
-  a_ = xdot_.tail(sys_.nv());
+  qdd_ = xdot_.tail(sys_.nv());
+  a_ = qdd_;
 }
 
-void Hht::on_save() { a0_ = a_; }
-void Hht::on_restore() { a_ = a0_; }
+void Hht::on_save() {
+  a0_ = a_;
+  qdd0_ = qdd_;
+}
+void Hht::on_restore() {
+  a_ = a0_;
+  qdd_ = qdd0_;
+}
 
 void Hht::trial(double h, const VecX& a) {
   const int nq = sys_.nq(), nv = sys_.nv();
@@ -257,6 +264,11 @@ void Hht::trial(double h, const VecX& a) {
 }
 
 void Hht::step(double h) {
+  // HHT-α in the form of Arnold & Brüls (2007): the equations of motion hold at t_{n+1},
+  //   M(q_{n+1}) q̈_{n+1} + F(t_{n+1}, q_{n+1}, v_{n+1}) = 0,
+  // and the Newmark updates use the acceleration-like variable a_{n+1} = (1+α) q̈_{n+1} − α q̈_n.
+  // For constant M this is Hilber's M a_{n+1} + (1+α)F_{n+1} − αF_n = 0; for M(q) it keeps
+  // second order where that form drops to first.
   const int nq = sys_.nq(), nv = sys_.nv();
   const auto q = x_.head(nq);
   const auto v = x_.tail(nv);
@@ -280,15 +292,16 @@ void Hht::step(double h) {
   }
   stats_.rhs_evaluations += 1 + 2 * nv;
   lu_.compute(J_);
-  anew_ = a_;
+  anew_ = qdd_;  // unknown: q̈_{n+1}
   bool converged = false;
   for (int it = 0; it < opt_.max_newton; ++it) {
-    trial(h, anew_);
+    acc_ = (1.0 + alpha_) * anew_ - alpha_ * qdd_;
+    trial(h, acc_);
     sys_.generalized_forces(t_ + h, q1_, v1_, F1_);
     sys_.mass_matrix(q1_, M_);
     ++stats_.rhs_evaluations;
     r_.noalias() = M_ * anew_;
-    r_ += (1.0 + alpha_) * F1_ - alpha_ * Fn_;
+    r_ += F1_;
     da_.noalias() = lu_.solve(r_);
     anew_ -= da_;
     if (da_.lpNorm<Eigen::Infinity>() <= opt_.newton_tol * (1.0 + anew_.lpNorm<Eigen::Infinity>())) {
@@ -302,10 +315,12 @@ void Hht::step(double h) {
       << " (h = " << h << "); reduce the step";
     throw std::runtime_error(s.str());
   }
-  trial(h, anew_);
+  acc_ = (1.0 + alpha_) * anew_ - alpha_ * qdd_;
+  trial(h, acc_);
   x_.head(nq) = q1_;
   x_.tail(nv) = v1_;
-  a_ = anew_;
+  a_ = acc_;
+  qdd_ = anew_;
   t_ += h;
 }
 

@@ -102,7 +102,7 @@ class Hht final : public FixedStep {
   void on_restore() override;
   void trial(double h, const VecX& a);
   double alpha_, gamma_, beta_;
-  VecX a_, a0_, anew_, da_, Fn_, F1_, Fp_, r_, dq_, vp_, q1_, v1_, qp_, xdot_;
+  VecX a_, a0_, qdd_, qdd0_, acc_, anew_, da_, Fn_, F1_, Fp_, r_, dq_, vp_, q1_, v1_, qp_, xdot_;
   MatX M_, J_;
   Eigen::PartialPivLU<MatX> lu_;
 };

@@ -4,8 +4,11 @@
 //   semi_implicit_euler  v += h q̈(q, v); q = q ⊕ h v (symplectic)              order 1
 //   rk4                  classical Runge–Kutta                                  order 4
 //   ab2, ab3, ab4        Adams–Bashforth, started (and restarted) with RK4      order k
-//   hht                  HHT-α, α ∈ [−1/3, 0], γ = ½ − α, β = ¼(1 − α)²,
-//                        Newton on M + (1+α)(γh ∂F/∂v + βh² ∂F/∂q)           order 2
+//   hht                  HHT-α, α ∈ [−1/3, 0], γ = ½ − α, β = ¼(1 − α)²; equations of motion
+//                        at t_{n+1}, Newmark updates with a_{n+1} = (1+α)q̈_{n+1} − αq̈_n
+//                        (Arnold & Brüls 2007); Newton on M + (1+α)(γh ∂F/∂v + βh² ∂F/∂q)
+//                        with the derivatives by finite differences, re-factored every step;
+//                        numerical dissipation grows as α → −1/3          order 2
 //   cvode_bdf, cvode_adams   SUNDIALS CVODE, adaptive, tolerances rtol/atol
 //   arkode_erk, arkode_dirk  SUNDIALS ARKODE explicit RK / diagonally implicit RK
 // Fixed-step methods take steps of `step` s (a final shorter step lands on the output time;

@@ -1,0 +1,4 @@
+scn_add_test(scn_solve_tests
+  SOURCES test_pendulum.cpp test_wires.cpp test_events.cpp
+  DEPS scn_solve scn_mbd)
+target_compile_options(scn_solve_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)

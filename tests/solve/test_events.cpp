@@ -1,0 +1,135 @@
+// State events across integrators, integrator selection errors, restarts on discontinuities.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solve_support.hpp"
+
+using namespace scn;
+using namespace scn::test;
+using Eigen::VectorXd;
+
+namespace {
+double time_to_reach(const std::string& method, double h, double angle) {
+  WorldFixture f(pendulum_spec(1.0, 0.5, 1.0 / 12.0, 1e-3));
+  auto integ = make(method, *f.sys, h, -0.05);
+  integ->reset(0.0, f.world.initial_state());
+  integ->set_events({{"J1 reaches angle", [angle](double, solve::ConstVecRef x) { return x(0) - angle; },
+                      solve::Direction::rising}});
+  const auto r = integ->advance(5.0);
+  EXPECT_TRUE(r.event_fired()) << method;
+  EXPECT_EQ(r.event, 0);
+  EXPECT_NEAR(integ->state()(0), angle, 1e-6) << method;
+  return r.t;
+}
+}  // namespace
+
+TEST(Events, PendulumReachesAngleAtTheSameTimeAcrossIntegrators) {
+  const double angle = 75.0 * M_PI / 180.0;
+  const double t_ref = time_to_reach("cvode_bdf", 1e-3, angle);
+  EXPECT_GT(t_ref, 0.1);
+  struct Case {
+    const char* method;
+    double h;
+  };
+  for (const Case c : {Case{"rk4", 1e-3}, Case{"hht", 1e-4}, Case{"ab4", 1e-3}, Case{"cvode_adams", 1e-3},
+                       Case{"arkode_erk", 1e-3}, Case{"arkode_dirk", 1e-3}}) {
+    EXPECT_NEAR(time_to_reach(c.method, c.h, angle), t_ref, 1e-6) << c.method;
+  }
+}
+
+TEST(Events, ReportsWhichFunctionFiredAndHonoursDirection) {
+  for (const char* method : {"rk4", "cvode_bdf"}) {
+    WorldFixture f(pendulum_spec(1.0, 0.5, 1.0 / 12.0, 1e-3));
+    auto integ = make(method, *f.sys, 1e-3);
+    integ->reset(0.0, f.world.initial_state());
+    const double a150 = 150.0 * M_PI / 180.0, a75 = 75.0 * M_PI / 180.0;
+    integ->set_events({
+        {"150", [a150](double, solve::ConstVecRef x) { return x(0) - a150; }, solve::Direction::rising},
+        {"75 falling", [a75](double, solve::ConstVecRef x) { return x(0) - a75; }, solve::Direction::falling},
+        {"75", [a75](double, solve::ConstVecRef x) { return x(0) - a75; }, solve::Direction::rising},
+    });
+    auto r = integ->advance(10.0);
+    EXPECT_EQ(r.event, 2) << method;
+    const double t75 = r.t;
+    r = integ->advance(10.0);
+    EXPECT_EQ(r.event, 0) << method;
+    r = integ->advance(10.0);  // swinging back: the falling 75° event
+    EXPECT_EQ(r.event, 1) << method;
+    EXPECT_GT(r.t, t75);
+  }
+}
+
+TEST(Integrators, BadNameListsTheValidOnes) {
+  WorldFixture f(chain_spec(2));
+  try {
+    solve::make_integrator("rk5", *f.sys);
+    FAIL() << "no error";
+  } catch (const solve::IntegratorError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("rk5"), std::string::npos);
+    for (const auto& n : solve::integrator_names()) EXPECT_NE(m.find(n), std::string::npos) << n;
+  }
+}
+
+TEST(Integrators, BadValuesAreClearErrors) {
+  WorldFixture f(chain_spec(2));
+  solve::IntegratorOptions o;
+  o.alpha = -0.5;
+  try {
+    solve::make_integrator("hht", *f.sys, o);
+    FAIL() << "no error";
+  } catch (const solve::IntegratorError& e) {
+    EXPECT_NE(std::string(e.what()).find("[-1/3, 0]"), std::string::npos) << e.what();
+  }
+  o = {};
+  o.step = 0.0;
+  EXPECT_THROW(solve::make_integrator("rk4", *f.sys, o), solve::IntegratorError);
+  o = {};
+  o.rtol = -1.0;
+  EXPECT_THROW(solve::make_integrator("cvode_bdf", *f.sys, o), solve::IntegratorError);
+  EXPECT_THROW(solve::parse_options({{"stpe", 1e-3}}), solve::IntegratorError);
+  EXPECT_EQ(solve::parse_options({{"step", 2e-3}, {"alpha", -0.1}}).step, 2e-3);
+  auto integ = solve::make_integrator("rk4", *f.sys);
+  EXPECT_THROW(integ->advance(1.0), solve::IntegratorError);  // not reset
+}
+
+namespace {
+MultibodySpec slider_spec() {
+  MultibodySpec s;
+  s.name = "slider";
+  BodySpec b;
+  b.name = "car";
+  b.mass = 3.0;
+  b.inertia = Mat3::Identity();
+  s.bodies.push_back(b);
+  JointSpec j;
+  j.name = "P";
+  j.type = JointType::prismatic;
+  j.parent = "world";
+  j.child = "car";
+  j.axis = Vec3::UnitZ();
+  s.joints.push_back(j);
+  return s;
+}
+}  // namespace
+
+TEST(Integrators, RestartAfterForceSwitchedOn) {
+  // Gravity off until t = 0.5 s, then on: z(t) = −g (t − 0.5)²/2. Multistep history from before
+  // the switch, or stale accelerations in HHT, would spoil this exactly representable motion.
+  for (const char* method : {"ab2", "ab3", "ab4", "rk4", "hht", "cvode_bdf", "arkode_erk"}) {
+    WorldFixture f(slider_spec());
+    auto& g = f.world.force("gravity");
+    g.set_enabled(false);
+    auto integ = make(method, *f.sys, 1e-2);
+    integ->reset(0.0, f.world.initial_state());
+    integ->advance(0.5);
+    g.set_enabled(true);
+    integ->notify_discontinuity();
+    integ->advance(1.0);
+    const double tol = std::string(method).rfind("cvode", 0) == 0 || std::string(method).rfind("arkode", 0) == 0
+                           ? 1e-7 : 1e-11;
+    EXPECT_NEAR(integ->state()(0), -9.81 * 0.125, tol) << method;
+    EXPECT_NEAR(integ->time(), 1.0, 1e-14) << method;
+  }
+}
