@@ -143,3 +143,35 @@ TEST(Kinematics, GravityPotentialOfHorizontalChain) {
   forward_kinematics(m, d, q, v);
   EXPECT_NEAR(potential_energy(m, d, Vec3(0, 0, -9.81)), -19.62, 1e-12);
 }
+
+TEST(Chain, AbaMatchesMassMatrixOnTheRevoluteFastPath) {
+  // Planar chains take the revolute/pure-translation path in ABA; CRBA uses the general one.
+  for (int n : {1, 2, 7}) {
+    const Model m(scn::test::chain_spec(n));
+    Data d(m);
+    std::mt19937 rng(n);
+    VectorXd q, v;
+    scn::test::random_state(m, rng, q, v);
+    const VectorXd tau = VectorXd::Random(m.nv());
+    random_fext(m, d, rng);
+    rnea(m, d, q, v, VectorXd::Zero(m.nv()));
+    const VectorXd C = d.tau;
+    crba(m, d, q);
+    const VectorXd expected = d.M.llt().solve(tau - C);
+    aba(m, d, q, v, tau);
+    EXPECT_LT((d.qdd - expected).lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + expected.lpNorm<Eigen::Infinity>())) << n;
+  }
+}
+
+TEST(Spatial, RevoluteInertiaTransformEqualsGeneral) {
+  std::mt19937 rng(11);
+  for (int k = 0; k < 10; ++k) {
+    const double a = 0.7 * k - 2.0;
+    Transform X;
+    X.E = rot_z(a).transpose();
+    X.r = scn::test::random_vec(rng, 2.0);
+    const Mat6 M = spatial_inertia(2.0, scn::test::random_vec(rng), Vec3(1.0, 1.5, 2.0).asDiagonal());
+    EXPECT_LT((transform_inertia_revolute(std::cos(a), std::sin(a), X.r, M) - transform_inertia_to_parent(X, M)).norm(),
+              1e-12);
+  }
+}

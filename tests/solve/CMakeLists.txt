@@ -4,4 +4,4 @@ scn_add_test(scn_solve_tests
 target_compile_options(scn_solve_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)
 # Its own executable: it replaces the global allocation functions with counting ones.
 scn_add_test(scn_no_alloc_test SOURCES test_no_alloc.cpp DEPS scn_solve scn_mbd)
-target_compile_options(scn_no_alloc_test PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)
+target_compile_options(scn_no_alloc_test PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict -Wno-mismatched-new-delete>)

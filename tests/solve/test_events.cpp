@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <scn/solve/events.hpp>
+
 #include "solve_support.hpp"
 
 using namespace scn;
@@ -132,4 +134,74 @@ TEST(Integrators, RestartAfterForceSwitchedOn) {
     EXPECT_NEAR(integ->state()(0), -9.81 * 0.125, tol) << method;
     EXPECT_NEAR(integ->time(), 1.0, 1e-14) << method;
   }
+}
+
+TEST(JointLimits, PenaltyStopHoldsTheUpperLimit) {
+  MultibodySpec s = pendulum_spec(1.0, 0.5, 1.0 / 12.0, 1e-3);
+  s.joints[0].upper = M_PI / 4;
+  WorldFixture f(s);
+  const double k = 1e4;
+  f.world.add_force(std::make_unique<JointLimits>(k, 0.0));
+  auto integ = make("rk4", *f.sys, 1e-4);
+  integ->reset(0.0, f.world.initial_state());
+  double worst = 0.0;
+  for (int n = 1; n <= 20000; ++n) {
+    integ->advance(n * 1e-4);
+    worst = std::max(worst, integ->state()(0));
+  }
+  // Energy bound on the penetration: ½kδ² ≤ m g d (the whole drop from horizontal).
+  EXPECT_GT(worst, M_PI / 4);
+  EXPECT_LT(worst, M_PI / 4 + std::sqrt(2 * 1.0 * 9.81 * 0.5 / k));
+}
+
+TEST(Events, WireLengthReachesTargetWhileHaulingIn) {
+  MultibodySpec s;
+  s.name = "block";
+  BodySpec b;
+  b.name = "block";
+  b.mass = 2000.0;
+  b.inertia = Vec3(800.0, 900.0, 1000.0).asDiagonal();
+  s.bodies.push_back(b);
+  JointSpec j;
+  j.name = "float";
+  j.type = JointType::free;
+  j.parent = "world";
+  j.child = "block";
+  s.joints.push_back(j);
+  WorldFixture f(s);
+  Wire::Params p;
+  p.EA = 1e7;
+  p.parts = 4;
+  p.L0 = 10.0;
+  p.damping = 0.02;
+  auto& w = f.world.add_force(std::make_unique<Wire>("W1", f.world, BodyRef::ground(), Vec3(0, 0, 20),
+                                                     f.world.body("block", "block"), Vec3::Zero(), p));
+  const double eps = 2000.0 * 9.81 / (4 * 1e7);
+  VectorXd x = f.world.initial_state();
+  x(2) = 20.0 - 10.0 * (1 + eps);
+  w.set_pay_rate(-0.1, 0.0);
+  for (const char* method : {"rk4", "cvode_bdf"}) {
+    auto integ = make(method, *f.sys, 1e-3);
+    integ->reset(0.0, x);
+    integ->set_events({solve::wire_length_reaches(f.world, w, 9.5, solve::Direction::falling)});
+    const auto r = integ->advance(20.0);
+    ASSERT_TRUE(r.event_fired()) << method;
+    // Steady hauling: l(t) = (L0 + rate·t)(1 + ε).
+    EXPECT_NEAR(r.t, (10.0 - 9.5 / (1 + eps)) / 0.1, 1e-5) << method;
+  }
+}
+
+TEST(Events, JointHelpersIndexTheState) {
+  WorldFixture f(chain_spec(3));
+  VectorXd x = f.world.initial_state();
+  x(1) = 0.25;
+  x(f.world.nq() + 2) = -1.5;
+  const auto e1 = solve::joint_position_reaches(f.world, 0, 1, 0.2);
+  const auto e2 = solve::joint_velocity_reaches(f.world, 0, 2, -1.0);
+  EXPECT_NEAR(e1.g(0.0, x), 0.05, 1e-15);
+  EXPECT_NEAR(e2.g(0.0, x), -0.5, 1e-15);
+  EXPECT_THROW(solve::joint_position_reaches(f.world, 0, 7, 0.0), std::invalid_argument);
+  f.world.update(0.0, x);
+  EXPECT_EQ(f.world.joint_position(0, 1), 0.25);
+  EXPECT_EQ(f.world.joint_velocity(0, 2), -1.5);
 }

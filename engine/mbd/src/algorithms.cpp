@@ -55,39 +55,56 @@ inline void invert_block(const Mat6& D, int n, Mat6& out) {
 
 void forward_kinematics(const Model& m, Data& d, ConstVecRef q, ConstVecRef v) {
   const int n = m.num_bodies();
+  // Values of body i − 1 kept in locals: along a chain the next body reads them at once, and a
+  // round trip through memory would stall on store-to-load forwarding.
+  Mat3 R_prev = Mat3::Identity();
+  Vec3 p_prev = Vec3::Zero();
+  Vec6 v_prev = Vec6::Zero();
   for (int i = 0; i < n; ++i) {
     const JointType t = m.joint_type(i);
     const int lam = m.parent(i);
+    Transform& X = d.X[i];
     if (t == JointType::revolute) {
       // X = Rz(θ)ᵀ ∘ X_tree: rotate the rows of E_tree, r unchanged.
       const Transform& T = m.tree_transform(i);
       const double cq = std::cos(q(m.idx_q(i))), sq = std::sin(q(m.idx_q(i)));
-      Transform& Xi = d.X[i];
-      Xi.E.row(0) = cq * T.E.row(0) + sq * T.E.row(1);
-      Xi.E.row(1) = cq * T.E.row(1) - sq * T.E.row(0);
-      Xi.E.row(2) = T.E.row(2);
-      Xi.r = T.r;
+      X.E.row(0) = cq * T.E.row(0) + sq * T.E.row(1);
+      X.E.row(1) = cq * T.E.row(1) - sq * T.E.row(0);
+      X.E.row(2) = T.E.row(2);
+      X.r = T.r;
     } else {
-      d.X[i] = joint_transform(t, q.data() + m.idx_q(i)) * m.tree_transform(i);
+      X = joint_transform(t, q.data() + m.idx_q(i)) * m.tree_transform(i);
     }
-    const Transform& X = d.X[i];
     Vec6 vJ = Vec6::Zero();
     int ns = 0;
     const int* cols = Model::subspace_columns(t, ns);
     const int iv = m.idx_v(i);
     for (int k = 0; k < ns; ++k) vJ(cols[k]) = v(iv + k);
+    Mat3 R;
+    Vec3 p;
+    Vec6 vi;
     if (lam >= 0) {
-      d.R[i].noalias() = d.R[lam] * X.E.transpose();
-      d.p[i] = d.p[lam];
-      d.p[i].noalias() += d.R[lam] * X.r;
-      d.v[i] = X.apply_motion(d.v[lam]) + vJ;
-      d.c[i] = cross_motion(d.v[i], vJ);
+      const bool chained = (lam == i - 1);
+      const Mat3& Rl = chained ? R_prev : d.R[lam];
+      const Vec3& pl = chained ? p_prev : d.p[lam];
+      const Vec6& vl = chained ? v_prev : d.v[lam];
+      R.noalias() = Rl * X.E.transpose();
+      p = pl;
+      p.noalias() += Rl * X.r;
+      vi = X.apply_motion(vl) + vJ;
+      d.c[i] = cross_motion(vi, vJ);
     } else {
-      d.R[i] = X.E.transpose();
-      d.p[i] = X.r;
-      d.v[i] = vJ;
+      R = X.E.transpose();
+      p = X.r;
+      vi = vJ;
       d.c[i].setZero();  // v_i = v_J, so v_i × v_J = 0
     }
+    d.R[i] = R;
+    d.p[i] = p;
+    d.v[i] = vi;
+    R_prev = R;
+    p_prev = p;
+    v_prev = vi;
   }
 }
 
@@ -98,29 +115,40 @@ void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
     const Vec6 h = m.inertia(i) * d.v[i];
     d.pA[i] = cross_force(d.v[i], h) - d.fext[i];
   }
+  // Articulated inertia and bias handed from body i + 1 to body i along a chain.
+  Mat6 carry_I = Mat6::Zero();
+  Vec6 carry_p = Vec6::Zero();
+  bool carry = false;
   for (int i = n - 1; i >= 0; --i) {
     const JointType t = m.joint_type(i);
     const int lam = m.parent(i);
     const int iv = m.idx_v(i);
     int ns = 0;
     const int* cols = Model::subspace_columns(t, ns);
-    Mat6& IA = d.IA[i];
+    Mat6 IA = d.IA[i];
+    Vec6 pA = d.pA[i];
+    if (carry) {
+      IA += carry_I;
+      pA += carry_p;
+      carry = false;
+    }
+    Mat6 Ia;
+    Vec6 pa;
+    const bool pass_up = lam >= 0;
     if (ns == 1) {
       const int k = cols[0];
       const Vec6 U = IA.col(k);
       const double Dinv = 1.0 / U(k);
-      const double u = tau(iv) - d.pA[i](k);
+      const double u = tau(iv) - pA(k);
       d.U[i].col(0) = U;
       d.Dinv[i](0, 0) = Dinv;
       d.u[i](0) = u;
-      if (lam >= 0) {
-        Mat6 Ia = IA;
+      if (pass_up) {
+        Ia = IA;
         Ia.noalias() -= (U * Dinv) * U.transpose();
-        Vec6 pa = d.pA[i];
+        pa = pA;
         pa.noalias() += Ia * d.c[i];
         pa += U * (Dinv * u);
-        d.IA[lam] += transform_inertia_to_parent(d.X[i], Ia);
-        d.pA[lam] += d.X[i].inverse_force(pa);
       }
     } else if (ns > 1) {
       Mat6& U = d.U[i];
@@ -129,32 +157,46 @@ void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
       for (int a = 0; a < ns; ++a)
         for (int b = 0; b < ns; ++b) D(a, b) = U(cols[a], b);
       invert_block(D, ns, d.Dinv[i]);
-      for (int a = 0; a < ns; ++a) d.u[i](a) = tau(iv + a) - d.pA[i](cols[a]);
-      if (lam >= 0) {
+      for (int a = 0; a < ns; ++a) d.u[i](a) = tau(iv + a) - pA(cols[a]);
+      if (pass_up) {
         Mat6 UD = Mat6::Zero();
         UD.leftCols(ns).noalias() = U.leftCols(ns) * d.Dinv[i].topLeftCorner(ns, ns);
-        Mat6 Ia = IA;
+        Ia = IA;
         Ia.noalias() -= UD.leftCols(ns) * U.leftCols(ns).transpose();
-        Vec6 pa = d.pA[i];
+        pa = pA;
         pa.noalias() += Ia * d.c[i];
         pa.noalias() += UD.leftCols(ns) * d.u[i].head(ns);
+      }
+    } else if (pass_up) {  // fixed joint: the whole articulated body passes to the parent
+      Ia = IA;
+      pa = pA;
+      pa.noalias() += IA * d.c[i];
+    }
+    if (pass_up) {
+      if (lam == i - 1 && m.single_child_next(lam)) {
+        if (t == JointType::revolute && m.tree_translation_only(i)) {
+          // X.E = Rz(θ)ᵀ here, so (cos θ, sin θ) = (E00, E01).
+          carry_I = transform_inertia_revolute(d.X[i].E(0, 0), d.X[i].E(0, 1), d.X[i].r, Ia);
+        } else {
+          carry_I = transform_inertia_to_parent(d.X[i], Ia);
+        }
+        carry_p = d.X[i].inverse_force(pa);
+        carry = true;
+      } else {
         d.IA[lam] += transform_inertia_to_parent(d.X[i], Ia);
         d.pA[lam] += d.X[i].inverse_force(pa);
       }
-    } else if (lam >= 0) {  // fixed joint: the whole articulated body passes to the parent
-      Vec6 pa = d.pA[i];
-      pa.noalias() += IA * d.c[i];
-      d.IA[lam] += transform_inertia_to_parent(d.X[i], IA);
-      d.pA[lam] += d.X[i].inverse_force(pa);
     }
   }
+  Vec6 a_prev = Vec6::Zero();
   for (int i = 0; i < n; ++i) {
     const JointType t = m.joint_type(i);
     const int lam = m.parent(i);
     const int iv = m.idx_v(i);
     int ns = 0;
     const int* cols = Model::subspace_columns(t, ns);
-    Vec6 ap = (lam >= 0) ? Vec6(d.X[i].apply_motion(d.a[lam]) + d.c[i]) : d.c[i];
+    Vec6 ap = d.c[i];
+    if (lam >= 0) ap += d.X[i].apply_motion(lam == i - 1 ? a_prev : d.a[lam]);
     if (ns == 1) {
       const double qdd = d.Dinv[i](0, 0) * (d.u[i](0) - d.U[i].col(0).dot(ap));
       d.qdd(iv) = qdd;
@@ -170,6 +212,7 @@ void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
       }
     }
     d.a[i] = ap;
+    a_prev = ap;
   }
 }
 

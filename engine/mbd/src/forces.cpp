@@ -86,4 +86,48 @@ double Wire::do_potential_energy(const World& w, double t) const {
   return 0.5 * p_.parts * p_.EA / L0 * e * e;
 }
 
+JointLimits::JointLimits(double stiffness, double damping, std::string name)
+    : ForceElement(std::move(name)), k_(stiffness), c_(damping) {
+  if (!(stiffness > 0.0) || !(damping >= 0.0))
+    throw std::invalid_argument("joint limits '" + this->name() + "': stiffness must be > 0 and damping >= 0");
+}
+
+namespace {
+// Penetration beyond the nearer limit (signed, 0 inside the range).
+double penetration(const Model& m, int i, double q) {
+  if (q > m.upper_limit(i)) return q - m.upper_limit(i);
+  if (q < m.lower_limit(i)) return q - m.lower_limit(i);
+  return 0.0;
+}
+bool limited(const Model& m, int i) {
+  const JointType t = m.joint_type(i);
+  return (t == JointType::revolute || t == JointType::prismatic) &&
+         (std::isfinite(m.lower_limit(i)) || std::isfinite(m.upper_limit(i)));
+}
+}  // namespace
+
+void JointLimits::do_apply(const World& w, double, ForceAccumulator& acc) {
+  for (int k = 0; k < w.num_multibodies(); ++k) {
+    const Model& m = w.model(k);
+    for (int i = 0; i < m.num_bodies(); ++i) {
+      if (!limited(m, i)) continue;
+      const double e = penetration(m, i, w.joint_position(k, i));
+      if (e != 0.0) acc.add_joint_force(k, i, 0, -k_ * e - c_ * w.joint_velocity(k, i));
+    }
+  }
+}
+
+double JointLimits::do_potential_energy(const World& w, double) const {
+  double V = 0.0;
+  for (int k = 0; k < w.num_multibodies(); ++k) {
+    const Model& m = w.model(k);
+    for (int i = 0; i < m.num_bodies(); ++i)
+      if (limited(m, i)) {
+        const double e = penetration(m, i, w.joint_position(k, i));
+        V += 0.5 * k_ * e * e;
+      }
+  }
+  return V;
+}
+
 }  // namespace scn::mbd

@@ -23,12 +23,6 @@ const char* to_string(JointType type) {
 
 namespace {
 
-constexpr int kColsRevolute[] = {2};
-constexpr int kColsPrismatic[] = {5};
-constexpr int kColsCylindrical[] = {2, 5};
-constexpr int kColsSpherical[] = {0, 1, 2};
-constexpr int kColsFree[] = {0, 1, 2, 3, 4, 5};
-
 int joint_nq_of(JointType t) {
   switch (t) {
     case JointType::revolute:
@@ -87,19 +81,6 @@ void validate_body(const BodySpec& b) {
 }
 
 }  // namespace
-
-const int* Model::subspace_columns(JointType t, int& count) {
-  switch (t) {
-    case JointType::revolute: count = 1; return kColsRevolute;
-    case JointType::prismatic: count = 1; return kColsPrismatic;
-    case JointType::cylindrical: count = 2; return kColsCylindrical;
-    case JointType::spherical: count = 3; return kColsSpherical;
-    case JointType::free: count = 6; return kColsFree;
-    case JointType::fixed: count = 0; return kColsFree;
-  }
-  count = 0;
-  return kColsFree;
-}
 
 Model::Model(const MultibodySpec& spec) : name_(spec.name) {
   const std::string where = spec.name.empty() ? std::string("multibody") : "multibody '" + spec.name + "'";
@@ -192,6 +173,13 @@ Model::Model(const MultibodySpec& spec) : name_(spec.name) {
     const Mat3 Iin = P.rotation.transpose() * b.inertia * P.rotation;
     I_[k] = spatial_inertia(b.mass, com_[k], Iin);
   }
+  single_child_next_.assign(n, 0);
+  {
+    std::vector<int> children(n, 0);
+    for (int k = 1; k < n; ++k)
+      if (parent_[k] >= 0) ++children[parent_[k]];
+    for (int k = 0; k + 1 < n; ++k) single_child_next_[k] = (children[k] == 1 && parent_[k + 1] == k) ? 1 : 0;
+  }
   // Tree transforms: parent internal frame → this joint's parent frame (axis-aligned).
   for (int k = 0; k < n; ++k) {
     const JointSpec& js = spec.joints[inboard[order[k]]];
@@ -205,6 +193,14 @@ Model::Model(const MultibodySpec& spec) : name_(spec.name) {
     // B = joint parent frame, A = parent internal: E maps A coords to B coords.
     X_tree_[k].E = rot.transpose();
     X_tree_[k].r = pos;
+  }
+  tree_translation_only_.assign(n, 0);
+  for (int k = 0; k < n; ++k) {
+    // Snap rotations that are the identity to rounding so the revolute fast path applies.
+    if ((X_tree_[k].E - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-14) {
+      X_tree_[k].E.setIdentity();
+      tree_translation_only_[k] = 1;
+    }
   }
 }
 

@@ -59,6 +59,8 @@ int World::add_multibody(const Model& model) {
   nv_ += model.nv();
   tau_input_ = VecX::Zero(nv_);
   tau_ = VecX::Zero(nv_);
+  q_ = initial_state().head(nq_);
+  v_ = VecX::Zero(nv_);
   return static_cast<int>(models_.size()) - 1;
 }
 
@@ -114,6 +116,8 @@ void World::clear_joint_inputs() { tau_input_.setZero(); }
 
 void World::evaluate_forces(double t, ConstVecRef x) {
   t_ = t;
+  q_ = x.head(nq_);
+  v_ = x.tail(nv_);
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];
     Data& d = *data_[k];
@@ -163,8 +167,9 @@ void World::mass_matrix(ConstVecRef q, Eigen::Ref<MatX> M) {
 }
 
 void World::generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F) {
-  // Forces need x = [q; v] contiguous only through segments, so evaluate per multibody.
   t_ = t;
+  q_ = q;
+  v_ = v;
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];
     Data& d = *data_[k];

@@ -75,4 +75,17 @@ class Wire final : public ForceElement {
   bool slack_ = true;
 };
 
+/// Penalty stops at the position limits of revolute and prismatic joints: beyond a limit
+/// τ = −k·(q − q_limit) − c·q̇ (N·m or N), nothing inside the range. k in N·m/rad or N/m,
+/// c in N·m·s/rad or N·s/m. Joints with infinite limits are skipped.
+class JointLimits final : public ForceElement {
+ public:
+  JointLimits(double stiffness, double damping, std::string name = "joint_limits");
+
+ private:
+  void do_apply(const World& w, double t, ForceAccumulator& acc) override;
+  double do_potential_energy(const World& w, double t) const override;
+  double k_, c_;
+};
+
 }  // namespace scn::mbd

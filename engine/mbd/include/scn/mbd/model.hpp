@@ -124,12 +124,24 @@ class Model final {
 
   /// Columns of the 6×6 identity forming the joint's motion subspace S (internal frame).
   /// Revolute {2}, prismatic {5}, cylindrical {2, 5}, spherical {0, 1, 2}, free {0..5}.
-  static const int* subspace_columns(JointType t, int& count);
+  static const int* subspace_columns(JointType t, int& count) {
+    static constexpr int kCols[6][6] = {{2}, {5}, {2, 5}, {0, 1, 2}, {0, 1, 2, 3, 4, 5}, {0}};
+    static constexpr int kCount[6] = {1, 1, 2, 3, 6, 0};
+    const int k = static_cast<int>(t);
+    count = kCount[k];
+    return kCols[k];
+  }
+  /// True when body i's only child is body i + 1 (chain segment; lets sweeps carry values
+  /// in registers instead of through memory).
+  bool single_child_next(int i) const { return single_child_next_[i]; }
+  /// True when the tree transform of joint i is a pure translation (E = 1).
+  bool tree_translation_only(int i) const { return tree_translation_only_[i]; }
 
  private:
   std::string name_;
   int nq_ = 0, nv_ = 0;
   std::vector<int> parent_, idx_q_, idx_v_, nq_i_, nv_i_;
+  std::vector<char> single_child_next_, tree_translation_only_;
   std::vector<JointType> type_;
   std::vector<double> damping_, lower_, upper_, mass_;
   std::vector<std::string> body_names_, joint_names_;

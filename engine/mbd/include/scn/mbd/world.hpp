@@ -141,6 +141,13 @@ class World final {
 
   // ---- observables (after update / rhs / accelerations) ----
   double time() const { return t_; }
+  /// Generalized coordinates of the last evaluated state (copies, valid after the call).
+  const VecX& q() const { return q_; }
+  const VecX& v() const { return v_; }
+  /// Coordinate k of a joint's position (rad or m; quaternion entries for ball/free joints)
+  /// and velocity (rad/s or m/s), from the last evaluated state.
+  double joint_position(int mb, int joint, int k = 0) const { return q_(q_off_[mb] + models_[mb]->idx_q(joint) + k); }
+  double joint_velocity(int mb, int joint, int k = 0) const { return v_(v_off_[mb] + models_[mb]->idx_v(joint) + k); }
   double kinetic_energy() const;
   /// Σ potential energies of the force elements (gravity, springs) (J).
   double potential_energy() const;
@@ -161,6 +168,7 @@ class World final {
   int nq_ = 0, nv_ = 0;
   VecX tau_input_;   ///< joint inputs, size nv
   VecX tau_;         ///< inputs + damping + element joint forces, size nv
+  VecX q_, v_;       ///< last evaluated state
   ForceAccumulator acc_;
   double t_ = 0.0;
 };
