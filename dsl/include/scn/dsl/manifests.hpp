@@ -1,0 +1,32 @@
+#pragma once
+// Registry of actor-kind and force-module manifests. The built-in kinds are filled in by
+// `builtin_manifests()`; the plug-in host will add the ones its libraries provide.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scn/plugin/manifest.hpp"
+
+namespace scn::dsl {
+
+class ManifestRegistry {
+ public:
+  // Returns false when the name is already taken (a kind registered twice).
+  bool add_actor(plugin::ActorManifest m);
+  bool add_force(plugin::ForceModuleManifest m);
+  const plugin::ActorManifest* actor(const std::string& name) const;
+  const plugin::ForceModuleManifest* force(const std::string& name) const;
+  std::vector<std::string> actor_names() const;
+  std::vector<std::string> force_names() const;
+  // Observables provided on a target kind by any registered actor kind.
+  std::vector<plugin::ObservableSpec> observables(plugin::TargetKind target) const;
+
+ private:
+  std::map<std::string, plugin::ActorManifest> actors_;
+  std::map<std::string, plugin::ForceModuleManifest> forces_;
+};
+
+// joint, wire, body, normal actors; gravity, damper, contact, spring_damper modules.
+ManifestRegistry builtin_manifests();
+
+}  // namespace scn::dsl

@@ -1,0 +1,163 @@
+#include "scn/dsl/diagnostics.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+namespace scn::dsl {
+
+int SourceSet::add(std::string path, std::string text, SourceLoc imported_at) {
+  SourceFile f;
+  f.path = std::move(path);
+  f.text = std::move(text);
+  f.imported_at = imported_at;
+  f.line_starts.push_back(0);
+  for (std::size_t i = 0; i < f.text.size(); ++i)
+    if (f.text[i] == '\n') f.line_starts.push_back(i + 1);
+  files_.push_back(std::move(f));
+  return static_cast<int>(files_.size()) - 1;
+}
+
+std::pair<int, int> SourceSet::line_col(SourceLoc loc) const {
+  if (!loc.valid()) return {0, 0};
+  const auto& starts = file(loc.file).line_starts;
+  const auto it = std::upper_bound(starts.begin(), starts.end(), loc.offset);
+  const auto line = static_cast<int>(it - starts.begin());
+  const auto col = static_cast<int>(loc.offset - starts[static_cast<std::size_t>(line - 1)]) + 1;
+  return {line, col};
+}
+
+std::string SourceSet::line_text(SourceLoc loc) const {
+  if (!loc.valid()) return {};
+  const auto& f = file(loc.file);
+  const auto [line, col] = line_col(loc);
+  const std::size_t begin = f.line_starts[static_cast<std::size_t>(line - 1)];
+  std::size_t end = f.text.find('\n', begin);
+  if (end == std::string::npos) end = f.text.size();
+  return f.text.substr(begin, end - begin);
+}
+
+int SourceSet::find(const std::string& path) const {
+  for (std::size_t i = 0; i < files_.size(); ++i)
+    if (files_[i].path == path) return static_cast<int>(i);
+  return -1;
+}
+
+void Diagnostics::error(std::string code, SourceLoc loc, std::string message, std::string hint) {
+  items_.push_back({Severity::error, std::move(code), std::move(message), loc, std::move(hint)});
+}
+void Diagnostics::warning(std::string code, SourceLoc loc, std::string message,
+                          std::string hint) {
+  items_.push_back({Severity::warning, std::move(code), std::move(message), loc, std::move(hint)});
+}
+std::size_t Diagnostics::error_count() const {
+  return static_cast<std::size_t>(std::count_if(
+      items_.begin(), items_.end(), [](const Diagnostic& d) { return d.severity == Severity::error; }));
+}
+std::size_t Diagnostics::warning_count() const {
+  return static_cast<std::size_t>(std::count_if(items_.begin(), items_.end(), [](const Diagnostic& d) {
+    return d.severity == Severity::warning;
+  }));
+}
+void Diagnostics::sort() {
+  std::stable_sort(items_.begin(), items_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    if (a.loc.file != b.loc.file) return a.loc.file < b.loc.file;
+    return a.loc.offset < b.loc.offset;
+  });
+}
+
+namespace {
+const char* severity_name(Severity s) {
+  switch (s) {
+    case Severity::error: return "error";
+    case Severity::warning: return "warning";
+    case Severity::note: break;
+  }
+  return "note";
+}
+}  // namespace
+
+std::string format_text(const SourceSet& sources, const Diagnostic& d) {
+  std::string out;
+  if (d.loc.valid()) {
+    const auto [line, col] = sources.line_col(d.loc);
+    out += sources.file(d.loc.file).path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": ";
+  } else {
+    out += "scn: ";
+  }
+  out += std::string(severity_name(d.severity)) + ": " + d.message + " [" + d.code + "]\n";
+  if (d.loc.valid()) {
+    const std::string text = sources.line_text(d.loc);
+    const auto col = sources.line_col(d.loc).second;
+    out += "  " + text + "\n  ";
+    // Keep tabs so the caret lines up under the source.
+    for (int i = 0; i < col - 1 && i < static_cast<int>(text.size()); ++i)
+      out += text[static_cast<std::size_t>(i)] == '\t' ? '\t' : ' ';
+    out += "^\n";
+  }
+  if (!d.hint.empty()) out += "  hint: " + d.hint + "\n";
+  // The import chain, innermost first.
+  for (SourceLoc at = d.loc.valid() ? sources.file(d.loc.file).imported_at : SourceLoc{};
+       at.valid(); at = sources.file(at.file).imported_at) {
+    const auto [line, col] = sources.line_col(at);
+    out += "  note: imported from " + sources.file(at.file).path + ":" + std::to_string(line) +
+           ":" + std::to_string(col) + "\n";
+  }
+  return out;
+}
+
+std::string format_json(const SourceSet& sources, const std::vector<Diagnostic>& ds) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  std::size_t errors = 0, warnings = 0;
+  for (const auto& d : ds) {
+    nlohmann::ordered_json j;
+    const auto [line, col] = sources.line_col(d.loc);
+    j["file"] = d.loc.valid() ? sources.file(d.loc.file).path : std::string();
+    j["line"] = line;
+    j["column"] = col;
+    j["severity"] = severity_name(d.severity);
+    j["code"] = d.code;
+    j["message"] = d.message;
+    if (!d.hint.empty()) j["hint"] = d.hint;
+    nlohmann::ordered_json chain = nlohmann::ordered_json::array();
+    for (SourceLoc at = d.loc.valid() ? sources.file(d.loc.file).imported_at : SourceLoc{};
+         at.valid(); at = sources.file(at.file).imported_at) {
+      const auto [l, c] = sources.line_col(at);
+      chain.push_back({{"file", sources.file(at.file).path}, {"line", l}, {"column", c}});
+    }
+    if (!chain.empty()) j["imported_from"] = chain;
+    list.push_back(j);
+    (d.severity == Severity::error ? errors : warnings) += d.severity == Severity::note ? 0 : 1;
+  }
+  nlohmann::ordered_json root;
+  root["diagnostics"] = list;
+  root["errors"] = errors;
+  root["warnings"] = warnings;
+  return root.dump(2) + "\n";
+}
+
+std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates) {
+  // Levenshtein distance, case-insensitive; accept up to a third of the word length.
+  auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(1, (word.size() + 2) / 3) + 1;
+  for (const auto& cand : candidates) {
+    if (cand == word) continue;
+    std::vector<std::size_t> prev(cand.size() + 1), cur(cand.size() + 1);
+    for (std::size_t j = 0; j <= cand.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= word.size(); ++i) {
+      cur[0] = i;
+      for (std::size_t j = 1; j <= cand.size(); ++j) {
+        const std::size_t sub = prev[j - 1] + (lower(word[i - 1]) == lower(cand[j - 1]) ? 0 : 1);
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+      }
+      std::swap(prev, cur);
+    }
+    if (prev[cand.size()] < best_d) {
+      best_d = prev[cand.size()];
+      best = cand;
+    }
+  }
+  return best;
+}
+
+}  // namespace scn::dsl

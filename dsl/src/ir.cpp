@@ -1,0 +1,58 @@
+#include "scn/dsl/ir.hpp"
+
+namespace scn::dsl {
+
+const char* to_string(JointKind k) {
+  switch (k) {
+    case JointKind::revolute: return "revolute";
+    case JointKind::prismatic: return "prismatic";
+    case JointKind::fixed: return "fixed";
+    case JointKind::spherical: return "spherical";
+    case JointKind::free: break;
+  }
+  return "free";
+}
+
+Dimension Joint::coordinate_dimension() const {
+  return kind == JointKind::prismatic ? plugin::dim::length : plugin::dim::angle;
+}
+
+template <class T>
+static const T* find_named(const std::vector<T>& list, const std::string& name) {
+  for (const auto& x : list)
+    if (x.name == name) return &x;
+  return nullptr;
+}
+
+const Body* Model::body(const std::string& name) const { return find_named(bodies, name); }
+const Joint* Model::joint(const std::string& name) const { return find_named(joints, name); }
+const Wire* Model::wire(const std::string& name) const { return find_named(wires, name); }
+
+bool Expr::is_boolean() const {
+  switch (op) {
+    case Op::elapsed: case Op::all_done: case Op::lt: case Op::le: case Op::gt: case Op::ge:
+    case Op::eq: case Op::ne: case Op::reaches: case Op::and_: case Op::or_: case Op::not_:
+      return true;
+    default:
+      return false;
+  }
+}
+
+const Setting* Action::setting(const std::string& n) const {
+  for (const auto& s : settings)
+    if (s.name == n) return &s;
+  return nullptr;
+}
+
+const Action* Scenario::action(const std::string& id) const {
+  for (const auto& a : actions)
+    if (a.id == id) return &a;
+  return nullptr;
+}
+const Guard* Scenario::guard(const std::string& id) const {
+  for (const auto& g : guards)
+    if (g.id == id) return &g;
+  return nullptr;
+}
+
+}  // namespace scn::dsl

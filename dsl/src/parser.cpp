@@ -1,0 +1,304 @@
+// The .scn grammar (Boost.Spirit X3). All rules live in this one translation unit: X3 rule
+// definitions are heavy templates, and keeping them here keeps every other file cheap to build.
+#include "parser.hpp"
+
+#include <boost/spirit/home/x3.hpp>
+#include <cctype>
+#include <type_traits>
+
+namespace scn::dsl {
+namespace {
+
+namespace x3 = boost::spirit::x3;
+
+struct BaseTag;  // context entry: first byte of the file, to turn iterators into offsets
+
+// Skips blanks and `#` comments starting at `p`.
+const char* skip_blank(const char* p, const char* end) {
+  while (p != end) {
+    if (std::isspace(static_cast<unsigned char>(*p))) {
+      ++p;
+    } else if (*p == '#') {
+      while (p != end && *p != '\n') ++p;
+    } else {
+      break;
+    }
+  }
+  return p;
+}
+
+// Rule ids derive from Locate: each node that is an ast::Located gets the offset of its
+// first token. `first` may still point at blanks before the token, hence the skip.
+struct Locate {
+  template <class It, class Ctx, class T>
+  void on_success(It const& first, It const& last, T& node, Ctx const& ctx) const {
+    if constexpr (std::is_base_of_v<ast::Located, T>) {
+      const char* base = x3::get<BaseTag>(ctx);
+      node.offset = static_cast<std::size_t>(skip_blank(first, last) - base);
+    }
+  }
+};
+
+// ---- lexical ---------------------------------------------------------------------------
+const auto skipper = x3::space | (x3::lit('#') >> *(x3::char_ - x3::eol));
+const auto idchar = x3::alnum | x3::char_('_');
+
+struct Keywords : x3::symbols<> {
+  Keywords() {
+    add("import")("param")("unit")("template")("instance")("action")("guard")("start")(
+        "interval")("do")("until")("when")("hold")("interrupt")("stop")("at")("after")("and")(
+        "or")("not")("reaches")("elapsed")("point");
+  }
+} const keywords;
+
+// A keyword is a whole word: `do` must not match the start of `done`.
+const auto keyword = x3::lexeme[keywords >> !idchar];
+auto kw(const char* k) { return x3::lexeme[x3::lit(k) >> !idchar]; }
+auto kws(const char* k) { return x3::lexeme[x3::string(k) >> !idchar]; }
+
+const auto name_chars = x3::lexeme[x3::char_("a-zA-Z_") >> *x3::char_("a-zA-Z0-9_")];
+// A number never starts with a letter: double_ alone would accept `inf` and `nan`.
+const auto number_value = x3::lexeme[&(x3::digit | (x3::lit('.') >> x3::digit)) >> x3::double_];
+
+const auto usym = +x3::char_("a-zA-Z_");
+const auto uexp = x3::lit('^') >> -x3::lit('-') >> +x3::digit;
+const auto usep = x3::lit('/') | x3::lit('.') | x3::lit("\xC2\xB7");  // / . ·
+// A unit directly follows its number on the same line; `x = 1e-6 atol = 1` must not read
+// `atol` as a unit, hence the look-ahead for `=` (but `==` is a comparison).
+auto set_name = [](auto& ctx) {
+  const auto& r = x3::_attr(ctx);
+  x3::_val(ctx).name.assign(r.begin(), r.end());
+};
+auto set_text = [](auto& ctx) { x3::_val(ctx).text = x3::_attr(ctx); };
+auto set_all_done = [](auto& ctx) { x3::_val(ctx).head = "all done"; };
+
+// ---- rules -----------------------------------------------------------------------------
+#define SCN_RULE(name, type, label) \
+  struct name##_id : Locate {};     \
+  const x3::rule<name##_id, type> name = label;
+
+SCN_RULE(ident, ast::Ident, "identifier")
+SCN_RULE(name_str, std::string, "name")
+SCN_RULE(free_name, std::string, "name")
+SCN_RULE(string_text, std::string, "string")
+SCN_RULE(string_lit, ast::StringLit, "string")
+SCN_RULE(dotted_text, std::string, "module name")
+SCN_RULE(unit_text, std::string, "unit")
+SCN_RULE(unit_suffix, std::string, "unit")
+SCN_RULE(number, ast::Number, "number")
+SCN_RULE(ref, ast::Ref, "name")
+SCN_RULE(all_done, ast::Ref, "all done")
+SCN_RULE(call, ast::Call, "call")
+SCN_RULE(vector, ast::Vector, "vector")
+SCN_RULE(primary, ast::Operand, "value")
+SCN_RULE(factor, ast::Operand, "value")
+SCN_RULE(unary_minus, ast::Unary, "value")
+SCN_RULE(unary_elapsed, ast::Unary, "elapsed <time>")
+SCN_RULE(unary_not, ast::Unary, "condition")
+SCN_RULE(mul_tail, ast::Operation, "value")
+SCN_RULE(term, ast::Expr, "value")
+SCN_RULE(add_tail, ast::Operation, "value")
+SCN_RULE(arith, ast::Expr, "quantity")
+SCN_RULE(rel_tail, ast::Operation, "comparison")
+SCN_RULE(relation, ast::Expr, "condition")
+SCN_RULE(not_expr, ast::Operand, "condition")
+SCN_RULE(and_tail, ast::Operation, "condition")
+SCN_RULE(and_expr, ast::Expr, "condition")
+SCN_RULE(or_tail, ast::Operation, "condition")
+SCN_RULE(expr, ast::Expr, "expression")
+SCN_RULE(property, ast::Property, "property")
+SCN_RULE(point_decl, ast::PointDecl, "point")
+SCN_RULE(item, ast::Item, "property")
+SCN_RULE(block, ast::Block, "block")
+SCN_RULE(block_close, x3::unused_type, "a property (name = value), a point, a nested block or '}'")
+SCN_RULE(import_target, ast::Import, "\"file.scn\" or a module name such as std.units")
+SCN_RULE(import_stmt, ast::Import, "import")
+SCN_RULE(named_value, ast::NamedValue, "declaration")
+SCN_RULE(template_decl, ast::TemplateDecl, "template")
+SCN_RULE(template_close, x3::unused_type, "a model block or '}'")
+SCN_RULE(instance_decl, ast::InstanceDecl, "instance")
+SCN_RULE(time_atom, ast::TimeAtom, "at <time>")
+SCN_RULE(trigger_atom, ast::TriggerOperand, "trigger (at <time>, after <action>, <guard>)")
+SCN_RULE(trigger_and_tail, ast::TriggerOp, "trigger")
+SCN_RULE(trigger_and, ast::TriggerExpr, "trigger")
+SCN_RULE(trigger_or_tail, ast::TriggerOp, "trigger")
+SCN_RULE(trigger, ast::TriggerExpr, "trigger (at <time>, after <action>, <guard>)")
+SCN_RULE(start_clause, ast::StartClause, "start")
+SCN_RULE(expr_clause, ast::ExprClause, "clause")
+SCN_RULE(do_clause, ast::DoClause, "do")
+SCN_RULE(clause, ast::Clause, "clause")
+SCN_RULE(action_close, x3::unused_type, "a clause (start, interval, do, until) or '}'")
+SCN_RULE(action_decl, ast::ActionDecl, "action")
+SCN_RULE(when_kw, x3::unused_type, "'when'")
+SCN_RULE(guard_decl, ast::GuardDecl, "guard")
+SCN_RULE(stop_decl, ast::StopDecl, "stop")
+SCN_RULE(statement, ast::Statement, "statement")
+#undef SCN_RULE
+
+const auto name_str_def = name_chars;
+const auto free_name_def = x3::lexeme[!keyword >> name_chars];
+const auto ident_def = x3::raw[x3::lexeme[!keyword >> (x3::alpha | '_') >> *idchar]][set_name];
+const auto string_text_def = x3::lexeme['"' >> *(x3::char_ - '"' - x3::eol) > '"'];
+const auto string_lit_def = string_text[set_text];
+const auto dotted_text_def = x3::raw[x3::lexeme[name_chars >> *('.' >> name_chars)]];
+const auto unit_text_def = x3::raw[!keyword >> usym >> -uexp >> *(usep >> usym >> -uexp)];
+// A unit directly follows its number on the same line; `x = 1e-6 atol = 1` must not read
+// `atol` as a unit, hence the look-ahead for `=` (but `==` is a comparison).
+const auto unit_suffix_def =
+    x3::no_skip[(x3::omit[*x3::blank] >> unit_text >> !(*x3::blank >> '=' >> !x3::lit('='))) |
+                x3::attr(std::string())];
+const auto number_def = number_value >> unit_suffix;
+const auto ref_def = free_name >> *('.' >> name_str);
+const auto all_done_def =
+    x3::lexeme[x3::lit("all") >> +x3::space >> x3::lit("done") >> !idchar][set_all_done];
+const auto call_def = free_name >> '(' >> -(expr % ',') > ')';
+const auto vector_def = '[' > (expr % ',') > ']' > unit_suffix;
+const auto primary_def =
+    number | all_done | call | ref | string_lit | vector | ('(' > expr > ')');
+const auto unary_minus_def = x3::string("-") > factor;
+const auto unary_elapsed_def = kws("elapsed") > factor;
+const auto factor_def = unary_minus | unary_elapsed | primary;
+const auto mul_tail_def = (x3::string("*") | x3::string("/")) > factor;
+const auto term_def = factor >> *mul_tail;
+const auto add_tail_def = (x3::string("+") | x3::string("-")) > term;
+const auto arith_def = term >> *add_tail;
+const auto rel_tail_def = (x3::string("<=") | x3::string(">=") | x3::string("==") |
+                           x3::string("!=") | x3::string("<") | x3::string(">") |
+                           kws("reaches")) > arith;
+const auto relation_def = arith >> x3::repeat(0, 1)[rel_tail];
+const auto unary_not_def = kws("not") > not_expr;
+const auto not_expr_def = unary_not | relation;
+const auto and_tail_def = kws("and") > not_expr;
+const auto and_expr_def = not_expr >> *and_tail;
+const auto or_tail_def = kws("or") > and_expr;
+const auto expr_def = and_expr >> *or_tail;
+
+const auto property_def = ref >> '=' > expr;
+const auto point_decl_def = kw("point") > ident > '=' > expr;
+const auto item_def = point_decl | property | block;
+const auto block_close_def = x3::lit('}');
+const auto block_def = ident >> *ident >> '{' > *item > block_close;
+
+const auto import_target_def =
+    (string_text >> x3::attr(std::string())) | (x3::attr(std::string()) >> dotted_text);
+const auto import_stmt_def = kw("import") > import_target;
+const auto named_value_def = (kws("param") | kws("unit")) > ident > '=' > expr;
+const auto template_close_def = x3::lit('}');
+const auto template_decl_def = kw("template") > ident > '(' > -(property % ',') > ')' > '{' >
+                               *block > template_close;
+const auto instance_decl_def =
+    kw("instance") > ident > '=' > ident > '(' > -(property % ',') > ')';
+
+const auto time_atom_def = kws("at") > arith;
+const auto trigger_atom_def = time_atom | (kw("after") > ident) | ident | ('(' > trigger > ')');
+const auto trigger_and_tail_def = x3::char_('&') > trigger_atom;
+const auto trigger_and_def = trigger_atom >> *trigger_and_tail;
+const auto trigger_or_tail_def = x3::char_('|') > trigger_and;
+const auto trigger_def = trigger_and >> *trigger_or_tail;
+const auto start_clause_def = kws("start") > trigger;
+const auto expr_clause_def = (kws("interval") > arith) | (kws("until") > expr);
+const auto do_clause_def = kw("do") > ident >> -ref >> *property;
+const auto clause_def = start_clause | expr_clause | do_clause;
+const auto action_close_def = x3::lit('}');
+const auto action_decl_def = kw("action") > ident > -string_text > '{' > *clause > action_close;
+const auto when_kw_def = kw("when");
+const auto guard_decl_def = kw("guard") > ident > when_kw > expr > -(kw("hold") > arith) >
+                            -(kw("interrupt") > (ident % ','));
+const auto stop_decl_def = kws("stop") > when_kw > expr;
+const auto statement_def = import_stmt | named_value | template_decl | instance_decl |
+                           action_decl | guard_decl | stop_decl | property | block;
+
+BOOST_SPIRIT_DEFINE(ident, name_str, free_name, string_text, string_lit, dotted_text, unit_text, unit_suffix, number, ref, all_done, call,
+                    vector, primary, factor, unary_minus, unary_elapsed, unary_not, mul_tail, term,
+                    add_tail, arith, rel_tail, relation, not_expr, and_tail, and_expr, or_tail,
+                    expr, property, point_decl, item, block, block_close, import_target,
+                    import_stmt, named_value, template_decl, template_close, instance_decl,
+                    time_atom, trigger_atom, trigger_and_tail, trigger_and, trigger_or_tail,
+                    trigger, start_clause, expr_clause, do_clause, clause, action_close,
+                    action_decl, when_kw, guard_decl, stop_decl, statement)
+
+// ---- error reporting and recovery ------------------------------------------------------
+
+std::string token_at(const char* p, const char* end) {
+  if (p == end) return "end of file";
+  const char* q = p;
+  if (std::isalnum(static_cast<unsigned char>(*q)) || *q == '_') {
+    while (q != end && (std::isalnum(static_cast<unsigned char>(*q)) || *q == '_' || *q == '.'))
+      ++q;
+  } else {
+    ++q;
+  }
+  return "'" + std::string(p, q) + "'";
+}
+
+bool starts_statement(const char* p, const char* end) {
+  static const char* const words[] = {"import", "param",     "unit",  "template", "instance",
+                                      "action", "guard",     "stop",  "body",     "joint",
+                                      "wire",   "multibody", "force", "integrator", "init",
+                                      "gravity"};
+  for (const char* w : words) {
+    const std::size_t n = std::char_traits<char>::length(w);
+    if (static_cast<std::size_t>(end - p) >= n && std::equal(w, w + n, p) &&
+        (p + n == end || !(std::isalnum(static_cast<unsigned char>(p[n])) || p[n] == '_')))
+      return true;
+  }
+  return false;
+}
+
+// Next line that starts (in column 1) with a statement keyword.
+const char* recover(const char* p, const char* end) {
+  while (p != end) {
+    while (p != end && *p != '\n') ++p;
+    if (p == end) break;
+    ++p;
+    if (starts_statement(p, end)) return p;
+  }
+  return end;
+}
+
+}  // namespace
+
+ast::File parse_file(std::string_view text, int file_index, Diagnostics& diags) {
+  ast::File file;
+  const char* const base = text.data();
+  const char* const end = base + text.size();
+  const char* it = base;
+  const auto parser = x3::with<BaseTag>(base)[statement];
+  while (true) {
+    it = skip_blank(it, end);
+    if (it == end) break;
+    ast::Statement st;
+    const char* fail_at = it;
+    std::string message;
+    try {
+      if (x3::phrase_parse(it, end, parser, skipper, st)) {
+        file.statements.push_back(std::move(st));
+        continue;
+      }
+      message = "expected a statement (import, param, unit, template, instance, action, guard, "
+                "stop or a model block), found " + token_at(it, end);
+    } catch (const x3::expectation_failure<const char*>& e) {
+      fail_at = e.where();
+      message = "expected " + e.which() + ", found " + token_at(fail_at, end);
+    }
+    diags.error("L01", SourceLoc{file_index, static_cast<std::size_t>(fail_at - base)}, message);
+    it = recover(fail_at, end);
+  }
+  return file;
+}
+
+bool parse_expression(std::string_view text, ast::Expr& out, std::string& error) {
+  const char* const base = text.data();
+  const char* const end = base + text.size();
+  const char* it = base;
+  try {
+    const bool ok = x3::phrase_parse(it, end, x3::with<BaseTag>(base)[expr], skipper, out);
+    if (ok && skip_blank(it, end) == end) return true;
+    error = "unexpected " + token_at(skip_blank(it, end), end);
+  } catch (const x3::expectation_failure<const char*>& e) {
+    error = "expected " + e.which() + ", found " + token_at(e.where(), end);
+  }
+  return false;
+}
+
+}  // namespace scn::dsl

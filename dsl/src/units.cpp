@@ -1,0 +1,96 @@
+#include "scn/dsl/units.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace scn::dsl {
+
+namespace d = plugin::dim;
+
+UnitTable::UnitTable() {
+  const double pi = std::numbers::pi;
+  const double g0 = 9.80665;
+  // Length
+  add("m", {1, d::length});
+  add("mm", {1e-3, d::length});
+  add("cm", {1e-2, d::length});
+  add("km", {1e3, d::length});
+  // Time
+  add("s", {1, d::time});
+  add("ms", {1e-3, d::time});
+  add("min", {60, d::time});
+  add("h", {3600, d::time});
+  // Angle (a base dimension of its own)
+  add("rad", {1, d::angle});
+  add("deg", {pi / 180, d::angle});
+  // Mass
+  add("kg", {1, d::mass});
+  add("t", {1e3, d::mass});
+  // Force
+  add("N", {1, d::force});
+  add("kN", {1e3, d::force});
+  add("MN", {1e6, d::force});
+  add("tf", {1e3 * g0, d::force});  // tonne-force
+  // Others often needed
+  add("Hz", {1, plugin::Dimension{0, 0, -1, 0}});
+  add("Pa", {1, plugin::Dimension{-1, 1, -2, 0}});
+  add("kPa", {1e3, plugin::Dimension{-1, 1, -2, 0}});
+  add("MPa", {1e6, plugin::Dimension{-1, 1, -2, 0}});
+  add("J", {1, plugin::Dimension{2, 1, -2, 0}});
+  add("W", {1, plugin::Dimension{2, 1, -3, 0}});
+  add("kW", {1e3, plugin::Dimension{2, 1, -3, 0}});
+  add("g0", {g0, d::acceleration});  // standard gravity as a unit: 1 g0
+}
+
+std::optional<Quantity> UnitTable::parse(const std::string& text, UnitParseError* error) const {
+  // factor {('/' | '.' | '·') factor}, factor = symbol ['^' ['-'] digits]
+  Quantity q{1.0, {}};
+  std::size_t i = 0;
+  int sign = 1;
+  while (i <= text.size()) {
+    const std::size_t start = i;
+    while (i < text.size() && (std::isalpha(static_cast<unsigned char>(text[i])) || text[i] == '_')) ++i;
+    const std::string sym = text.substr(start, i - start);
+    int exponent = 1;
+    if (i < text.size() && text[i] == '^') {
+      ++i;
+      int e_sign = 1;
+      if (i < text.size() && text[i] == '-') {
+        e_sign = -1;
+        ++i;
+      }
+      int e = 0;
+      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) e = e * 10 + (text[i++] - '0');
+      exponent = e_sign * e;
+    }
+    const auto it = units_.find(sym);
+    if (it == units_.end()) {
+      if (error) *error = {sym, start};
+      return std::nullopt;
+    }
+    const int n = sign * exponent;
+    q.si *= std::pow(it->second.si, n);
+    q.dim = q.dim * it->second.dim.pow(n);
+    if (i >= text.size()) break;
+    if (text[i] == '/') {
+      sign = -1;  // everything after '/' is in the denominator: N.s/m, m/s^2
+      ++i;
+    } else if (text[i] == '.') {
+      ++i;
+    } else if (text.compare(i, 2, "\xC2\xB7") == 0) {
+      i += 2;
+    } else {
+      if (error) *error = {text.substr(i), i};
+      return std::nullopt;
+    }
+  }
+  return q;
+}
+
+std::vector<std::string> UnitTable::symbols() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : units_) out.push_back(k);
+  return out;
+}
+
+}  // namespace scn::dsl
