@@ -1,0 +1,224 @@
+// Whole-scenario lint checks on the resolved IR: trigger cycles and dead actions, unreachable
+// end conditions, limits, overlapping drives, interrupts, termination. They read the dry-run
+// plan, so that "the state an action starts in" means the same here and in `scn plan`.
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "scn/dsl/frontend.hpp"
+#include "scn/dsl/plan.hpp"
+
+namespace scn::dsl {
+
+namespace {
+
+std::string show_value(double si, Dimension dim) {
+  std::ostringstream ss;
+  ss.precision(6);
+  if (dim == plugin::dim::angle) {
+    ss << si * 180 / std::numbers::pi << " deg";
+  } else if (dim == plugin::dim::length) {
+    ss << si << " m";
+  } else {
+    ss << si << " " << dim.str();
+  }
+  return ss.str();
+}
+
+void collect_refs(const Trigger& t, std::vector<std::string>& out) {
+  if (t.kind == Trigger::Kind::action) out.push_back(t.ref);
+  for (const auto& a : t.args) collect_refs(a, out);
+}
+
+// Tarjan's strongly connected components over "action -> action it waits for".
+std::vector<std::vector<std::size_t>> cycles(const std::vector<std::vector<std::size_t>>& edges) {
+  const std::size_t n = edges.size();
+  std::vector<int> index(n, -1), low(n, 0);
+  std::vector<bool> on(n, false);
+  std::vector<std::size_t> stack;
+  std::vector<std::vector<std::size_t>> out;
+  int counter = 0;
+  // Iterative to survive long chains of 10 000 actions.
+  for (std::size_t root = 0; root < n; ++root) {
+    if (index[root] >= 0) continue;
+    std::vector<std::pair<std::size_t, std::size_t>> work{{root, 0}};
+    while (!work.empty()) {
+      auto& [v, next] = work.back();
+      if (next == 0 && index[v] < 0) {
+        index[v] = low[v] = counter++;
+        stack.push_back(v);
+        on[v] = true;
+      }
+      if (next < edges[v].size()) {
+        const std::size_t w = edges[v][next++];
+        if (index[w] < 0) {
+          work.emplace_back(w, 0);
+        } else if (on[w]) {
+          low[v] = std::min(low[v], index[w]);
+        }
+        continue;
+      }
+      if (low[v] == index[v]) {
+        std::vector<std::size_t> comp;
+        std::size_t w;
+        do {
+          w = stack.back();
+          stack.pop_back();
+          on[w] = false;
+          comp.push_back(w);
+        } while (w != v);
+        const bool self = comp.size() == 1 && std::find(edges[v].begin(), edges[v].end(), v) != edges[v].end();
+        if (comp.size() > 1 || self) {
+          std::sort(comp.begin(), comp.end());
+          out.push_back(comp);
+        }
+      }
+      const std::size_t done = v;
+      work.pop_back();
+      if (!work.empty()) low[work.back().first] = std::min(low[work.back().first], low[done]);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool has_time_bound(const Expr& e) {
+  switch (e.op) {
+    case Expr::Op::elapsed: return true;
+    case Expr::Op::gt: case Expr::Op::ge: return e.args[0].op == Expr::Op::time;
+    case Expr::Op::or_: return has_time_bound(e.args[0]) || has_time_bound(e.args[1]);
+    case Expr::Op::and_: return has_time_bound(e.args[0]) && has_time_bound(e.args[1]);
+    default: return false;
+  }
+}
+
+// Every `reaches` target of the end condition, with where it is written.
+void reach_targets(const Expr& e, std::vector<const Expr*>& out) {
+  if (e.op == Expr::Op::reaches) out.push_back(&e);
+  for (const auto& a : e.args) reach_targets(a, out);
+}
+
+}  // namespace
+
+void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnostics& out) {
+  const auto& acts = doc.scenario.actions;
+  const Plan plan = make_plan(doc, manifests);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < acts.size(); ++i) index.emplace(acts[i].id, i);
+
+  // L05 / L16: cycles and actions that can never start.
+  std::vector<std::vector<std::size_t>> edges(acts.size());
+  for (std::size_t i = 0; i < acts.size(); ++i) {
+    std::vector<std::string> refs;
+    collect_refs(acts[i].trigger, refs);
+    for (const auto& r : refs)
+      if (const auto it = index.find(r); it != index.end()) edges[i].push_back(it->second);
+  }
+  std::vector<bool> in_cycle(acts.size(), false);
+  for (const auto& comp : cycles(edges)) {
+    std::string path;
+    for (const std::size_t i : comp) {
+      path += acts[i].id + " -> ";
+      in_cycle[i] = true;
+    }
+    path += acts[comp.front()].id;
+    const bool dead = std::none_of(comp.begin(), comp.end(), [&](std::size_t i) { return plan.actions[i].can_start; });
+    if (dead)
+      out.error("L05", acts[comp.front()].trigger.loc,
+                "trigger cycle " + path + " through '&' only: these actions wait for each other and never start (deadlock)",
+                "start one of them from a time or from an action outside the cycle");
+    else
+      out.warning("L05", acts[comp.front()].trigger.loc,
+                  "trigger cycle " + path + " has an '|' way out; the actions start only through it");
+  }
+  for (std::size_t i = 0; i < acts.size(); ++i) {
+    if (plan.actions[i].can_start || in_cycle[i] || (acts[i].trigger.args.empty() && acts[i].trigger.kind == Trigger::Kind::any))
+      continue;
+    std::vector<std::string> refs;
+    collect_refs(acts[i].trigger, refs);
+    std::string dead;
+    for (const auto& r : refs)
+      if (const auto it = index.find(r); it != index.end() && !plan.actions[it->second].can_start) dead = r;
+    out.error("L16", acts[i].trigger.loc,
+              "action '" + acts[i].id + "' can never start" + (dead.empty() ? std::string() : ": it waits for '" + dead + "', which never starts"));
+  }
+
+  // L06: end conditions that cannot be reached from the planned start state.
+  for (std::size_t i = 0; i < acts.size(); ++i) {
+    const PlannedAction& p = plan.actions[i];
+    if (p.unreachable)
+      out.error("L06", p.until_loc.valid() ? p.until_loc : acts[i].loc,
+                "end condition of '" + acts[i].id + "' cannot be reached: " + p.note);
+  }
+
+  // L07: targets outside joint limits, wire lengths <= 0, initial joint states outside limits.
+  for (const auto& a : acts) {
+    if (!a.until) continue;
+    std::vector<const Expr*> targets;
+    reach_targets(*a.until, targets);
+    for (const Expr* r : targets) {
+      const Expr& obs = r->args[0];
+      const Expr& val = r->args[1];
+      if (val.op != Expr::Op::constant) continue;
+      if (const Joint* j = doc.model.joint(obs.target);
+          j && (obs.observable == "angle" || obs.observable == "position")) {
+        if ((j->lower && val.value < *j->lower - 1e-12) || (j->upper && val.value > *j->upper + 1e-12))
+          out.error("L07", val.loc,
+                    "target " + show_value(val.value, obs.dim) + " of joint '" + j->name + "' is outside its limits [" +
+                        show_value(j->lower.value_or(-INFINITY), obs.dim) + ", " +
+                        show_value(j->upper.value_or(INFINITY), obs.dim) + "]");
+      }
+      if (doc.model.wire(obs.target) && obs.observable == "length" && val.value <= 0)
+        out.error("L07", val.loc, "wire length must be > 0: target " + show_value(val.value, obs.dim) + " of wire '" + obs.target + "'");
+    }
+  }
+  for (const auto& s : doc.model.init.joints) {
+    const Joint* j = doc.model.joint(s.joint);
+    if (!j || !s.position) continue;
+    if ((j->lower && *s.position < *j->lower - 1e-12) || (j->upper && *s.position > *j->upper + 1e-12))
+      out.error("L07", s.loc, "initial position " + show_value(*s.position, j->coordinate_dimension()) + " of joint '" + j->name +
+                                  "' is outside its limits");
+  }
+
+  // L09: two actions driving the same joint or wire in overlapping windows.
+  std::map<std::string, std::vector<std::size_t>> by_target;
+  for (std::size_t i = 0; i < acts.size(); ++i)
+    if ((acts[i].target_kind == TargetKind::joint || acts[i].target_kind == TargetKind::wire) && plan.actions[i].start)
+      by_target[acts[i].target].push_back(i);
+  for (auto& [target, list] : by_target) {
+    std::sort(list.begin(), list.end(), [&](std::size_t x, std::size_t y) { return *plan.actions[x].start < *plan.actions[y].start; });
+    for (std::size_t k = 0; k < list.size(); ++k)
+      for (std::size_t m = k + 1; m < list.size(); ++m) {
+        const PlannedAction& a = plan.actions[list[k]];
+        const PlannedAction& b = plan.actions[list[m]];
+        const double a_end = a.end.value_or(INFINITY);
+        if (*b.start >= a_end - 1e-9) break;
+        out.error("L09", acts[list[m]].target_loc.valid() ? acts[list[m]].target_loc : acts[list[m]].loc,
+                  "'" + b.id + "' and '" + a.id + "' drive " + target + " at the same time (from " + std::to_string(*b.start) +
+                      " s" + (a.end ? " until " + std::to_string(a_end) + " s" : std::string()) + ")",
+                  "order them with 'start after " + a.id + "'");
+      }
+  }
+
+  // L12: interrupts of actions that never run.
+  for (const auto& g : doc.scenario.guards)
+    for (std::size_t k = 0; k < g.interrupts.size(); ++k)
+      if (const auto it = index.find(g.interrupts[k]); it != index.end() && !plan.actions[it->second].can_start)
+        out.warning("L12", g.interrupt_locs[k], "guard '" + g.id + "' interrupts '" + g.interrupts[k] + "', which never runs");
+
+  // L11: without a stop condition every end condition needs a time bound or a planned end.
+  if (!doc.scenario.stop)
+    for (std::size_t i = 0; i < acts.size(); ++i) {
+      const auto& a = acts[i];
+      if (!a.until || has_time_bound(*a.until) || plan.actions[i].duration || plan.actions[i].unreachable) continue;
+      out.warning("L11", a.until->loc,
+                  "no stop condition, and the end condition of '" + a.id + "' has no time bound: the scenario may never end",
+                  "add 'stop when all done or time > ...' or 'or elapsed ...' to the end condition");
+    }
+  (void)manifests;
+}
+
+}  // namespace scn::dsl

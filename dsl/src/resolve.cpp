@@ -1,0 +1,1719 @@
+// Resolve: AST -> typed, SI-valued IR. Loads imports, evaluates parameters (with --set
+// overrides) and units, instantiates templates, checks names and dimensions against the
+// manifests. Semantic checks that need the whole scenario live in checks.cpp.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "parser.hpp"
+#include "scn/dsl/frontend.hpp"
+#include "scn/dsl/units.hpp"
+
+namespace scn::dsl {
+
+namespace fs = std::filesystem;
+namespace x3 = boost::spirit::x3;
+namespace d = plugin::dim;
+using plugin::ValueKind;
+
+// Human name of a dimension for messages: "angular velocity (rad/s)".
+std::string describe(Dimension dim) {
+  struct Named {
+    Dimension dim;
+    const char* text;
+  };
+  static const Named names[] = {
+      {d::none, "dimensionless"},
+      {d::length, "length (m)"},
+      {d::mass, "mass (kg)"},
+      {d::time, "time (s)"},
+      {d::angle, "angle (rad)"},
+      {d::velocity, "velocity (m/s)"},
+      {d::acceleration, "acceleration (m/s^2)"},
+      {d::angular_velocity, "angular velocity (rad/s)"},
+      {d::force, "force (N)"},
+      {d::torque, "torque (N.m)"},
+      {d::stiffness, "stiffness (N/m)"},
+      {d::damping, "damping (N.s/m)"},
+      {d::inertia, "inertia (kg.m^2)"},
+      {d::density, "density (kg/m^3)"},
+  };
+  for (const auto& n : names)
+    if (n.dim == dim) return n.text;
+  return dim.str();
+}
+
+namespace {
+
+// A constant value while resolving the model.
+struct Value {
+  enum class Kind { invalid, quantity, vector, symbol, string, call };
+  Kind kind = Kind::invalid;
+  double si = 0;
+  Dimension dim{};
+  bool bare = false;               // a plain number written without unit
+  std::vector<double> items;       // vector, SI
+  std::string text;                // symbol path, string, call name
+  std::vector<Value> args;         // call arguments
+  SourceLoc loc;
+};
+
+// Names declared inside a template body get the instance prefix.
+struct Scope {
+  std::string prefix;                        // "GC1." or ""
+  std::set<std::string> locals;              // template-local entity names
+  std::map<std::string, Value> params;       // template parameters
+};
+
+enum class EntityKind { body, joint, wire, multibody, force };
+
+struct Entity {
+  EntityKind kind;
+  SourceLoc loc;
+};
+
+class Resolver {
+ public:
+  Resolver(LoadResult& out, const ManifestRegistry& manifests, const LoadOptions& options)
+      : out_(out), doc_(out.doc), diags_(out.diagnostics), manifests_(manifests),
+        options_(options) {}
+
+  bool load_root(const std::string& path, std::string text);
+  void resolve();
+
+ private:
+  struct Unit {
+    int file;
+    ast::File ast;
+  };
+
+  // ---- loading -------------------------------------------------------------------------
+  void load(const std::string& path, std::string text, SourceLoc imported_at);
+  std::string find_import(const ast::Import& imp, int file, std::string& shown) const;
+
+  SourceLoc loc(int file, const ast::Located& node) const { return {file, node.offset}; }
+
+  // ---- values --------------------------------------------------------------------------
+  Value eval(int file, const ast::Expr& e, const Scope& scope);
+  Value eval(int file, const ast::Operand& o, const Scope& scope);
+  Value eval_number(int file, const ast::Number& n);
+  std::optional<Quantity> unit_value(int file, const std::string& unit, SourceLoc at);
+  Value combine(const std::string& op, Value a, Value b, SourceLoc at);
+
+  // ---- conditions ----------------------------------------------------------------------
+  std::optional<Expr> cond(int file, const ast::Expr& e, const Scope& scope);
+  std::optional<Expr> cond(int file, const ast::Operand& o, const Scope& scope);
+  std::optional<Expr> cond_ref(int file, const ast::Ref& r, const Scope& scope);
+  std::optional<Expr> cond_op(const std::string& op, Expr a, Expr b, SourceLoc at);
+
+  // ---- declarations --------------------------------------------------------------------
+  void declare_unit(int file, const ast::NamedValue& nv);
+  void declare_param(int file, const ast::NamedValue& nv);
+  void apply_overrides();
+  void model_block(int file, const ast::Block& b, const Scope& scope, Multibody* group);
+  void body_block(int file, const ast::Block& b, const Scope& scope, const std::string& name);
+  void joint_block(int file, const ast::Block& b, const Scope& scope, const std::string& name);
+  void wire_block(int file, const ast::Block& b, const Scope& scope, const std::string& name);
+  void force_block(int file, const ast::Block& b, const Scope& scope);
+  void integrator_block(int file, const ast::Block& b, const Scope& scope);
+  void init_block(int file, const ast::Block& b, const Scope& scope);
+  void instance(int file, const ast::InstanceDecl& inst);
+  void action(int file, const ast::ActionDecl& a);
+  void guard(int file, const ast::GuardDecl& g);
+  std::optional<Trigger> trigger(int file, const ast::TriggerExpr& t);
+  std::optional<Trigger> trigger(int file, const ast::TriggerOperand& t);
+  bool setting(int file, const ast::Property& p, const plugin::SettingSpec& spec,
+               Dimension coordinate, const Scope& scope, Setting& out);
+
+  // Declares a model entity; false (and L03) on a duplicate.
+  bool declare(const std::string& name, EntityKind kind, SourceLoc at);
+  std::string where(SourceLoc at) const;
+  std::string qualify(const std::string& head, const Scope& scope) const;
+  std::string symbol_path(const ast::Ref& r) const;
+  // Checks a quantity's dimension; reports L08 and returns false when it does not fit.
+  bool expect_dim(const Value& v, Dimension want, const std::string& what);
+  bool expect_vector(const Value& v, std::size_t n, Dimension want, const std::string& what);
+  std::optional<Vec3> vec3(int file, const ast::Expr& e, const Scope& scope, Dimension want,
+                           const std::string& what);
+  std::vector<std::string> entity_names() const;
+  // Splits `GC1.trolley.position` into entity + rest (longest prefix naming an entity).
+  bool split_entity(const std::string& path, std::string& entity, std::string& rest) const;
+
+  LoadResult& out_;
+  Document& doc_;
+  Diagnostics& diags_;
+  const ManifestRegistry& manifests_;
+  const LoadOptions& options_;
+  UnitTable units_;
+  std::vector<Unit> units_files_;
+  std::set<std::string> loaded_;
+  std::map<std::string, std::size_t> param_index_;
+  std::map<std::string, std::pair<int, const ast::TemplateDecl*>> templates_;
+  std::map<std::string, Entity> entities_;
+  std::map<std::string, SourceLoc> unit_decls_;
+  std::map<std::string, SourceLoc> scenario_names_;
+  std::set<std::string> used_joint_state_;
+};
+
+// ---- loading ------------------------------------------------------------------------------
+
+bool read_text(const std::string& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  text = ss.str();
+  return static_cast<bool>(in) || in.eof();
+}
+
+std::string Resolver::find_import(const ast::Import& imp, int file, std::string& shown) const {
+  if (!imp.file.empty()) {
+    shown = "\"" + imp.file + "\"";
+    const fs::path base = fs::path(out_.sources.file(file).path).parent_path();
+    return (base / imp.file).lexically_normal().string();
+  }
+  shown = imp.module;
+  std::string rel = imp.module;
+  if (rel.rfind("std.", 0) == 0) rel = rel.substr(4);
+  std::replace(rel.begin(), rel.end(), '.', '/');
+  const std::string dir = options_.stdlib_dir.empty() ? default_stdlib_dir() : options_.stdlib_dir;
+  return (fs::path(dir) / (rel + ".scn")).lexically_normal().string();
+}
+
+void Resolver::load(const std::string& path, std::string text, SourceLoc imported_at) {
+  const int file = out_.sources.add(path, std::move(text), imported_at);
+  loaded_.insert(fs::weakly_canonical(path).string());
+  ast::File parsed = parse_file(out_.sources.file(file).text, file, diags_);
+  // Imports first, so that their units, parameters and templates are known.
+  for (const auto& st : parsed.statements) {
+    const auto* imp = boost::get<ast::Import>(&st);
+    if (!imp) continue;
+    std::string shown;
+    const std::string target = find_import(*imp, file, shown);
+    std::error_code ec;
+    const std::string canon = fs::weakly_canonical(target, ec).string();
+    if (loaded_.count(canon)) continue;  // imported once; also breaks import cycles
+    std::string imported;
+    if (!read_text(target, imported)) {
+      std::vector<std::string> known;
+      const std::string dir = options_.stdlib_dir.empty() ? default_stdlib_dir() : options_.stdlib_dir;
+      if (imp->file.empty() && fs::is_directory(dir, ec))
+        for (const auto& e : fs::directory_iterator(dir, ec))
+          if (e.path().extension() == ".scn") known.push_back("std." + e.path().stem().string());
+      std::sort(known.begin(), known.end());
+      const std::string near = nearest_name(imp->module, known);
+      diags_.error("L02", loc(file, *imp), "cannot find import " + shown + " (looked for " + target + ")",
+                   near.empty() ? std::string() : "did you mean '" + near + "'?");
+      continue;
+    }
+    load(target, std::move(imported), loc(file, *imp));
+  }
+  units_files_.push_back({file, std::move(parsed)});
+}
+
+bool Resolver::load_root(const std::string& path, std::string text) {
+  load(path, std::move(text), {});
+  return true;
+}
+
+// ---- helpers ------------------------------------------------------------------------------
+
+std::string Resolver::where(SourceLoc at) const {
+  if (!at.valid()) return "the command line";
+  const auto [line, col] = out_.sources.line_col(at);
+  return out_.sources.file(at.file).path + ":" + std::to_string(line) + ":" + std::to_string(col);
+}
+
+bool Resolver::declare(const std::string& name, EntityKind kind, SourceLoc at) {
+  const auto [it, fresh] = entities_.emplace(name, Entity{kind, at});
+  if (!fresh) {
+    diags_.error("L03", at, "duplicate name '" + name + "' (first defined at " + where(it->second.loc) + ")");
+    return false;
+  }
+  return true;
+}
+
+std::string Resolver::qualify(const std::string& head, const Scope& scope) const {
+  return scope.locals.count(head) ? scope.prefix + head : head;
+}
+
+std::string Resolver::symbol_path(const ast::Ref& r) const {
+  std::string s = r.head;
+  for (const auto& t : r.tail) s += "." + t;
+  return s;
+}
+
+std::vector<std::string> Resolver::entity_names() const {
+  std::vector<std::string> names;
+  for (const auto& [k, v] : entities_) names.push_back(k);
+  return names;
+}
+
+bool Resolver::split_entity(const std::string& path, std::string& entity, std::string& rest) const {
+  std::size_t pos = path.size();
+  while (true) {
+    const std::string head = path.substr(0, pos);
+    if (entities_.count(head)) {
+      entity = head;
+      rest = pos < path.size() ? path.substr(pos + 1) : std::string();
+      return true;
+    }
+    pos = path.rfind('.', pos - 1);
+    if (pos == std::string::npos || pos == 0) return false;
+  }
+}
+
+std::string fmt_num(double v) {
+  std::ostringstream ss;
+  ss.precision(6);
+  ss << v;
+  return ss.str();
+}
+
+bool Resolver::expect_dim(const Value& v, Dimension want, const std::string& what) {
+  if (v.kind != Value::Kind::quantity) {
+    diags_.error("L08", v.loc, what + " needs a quantity of " + describe(want));
+    return false;
+  }
+  if (v.dim == want) return true;
+  if (v.bare && !want.dimensionless()) {
+    diags_.error("L08", v.loc, "bare number where a unit is required: " + what + " needs " + describe(want),
+                 "write the unit after the number, e.g. '" + fmt_num(v.si) + " " +
+                     (want == d::angular_velocity ? "deg/s" : want == d::velocity ? "m/min"
+                      : want == d::angle ? "deg" : want == d::time ? "s" : want == d::length ? "m"
+                      : want == d::mass ? "t" : want == d::force ? "kN" : want.str()) + "'");
+    return false;
+  }
+  diags_.error("L08", v.loc, "dimension mismatch: " + what + " needs " + describe(want) + ", got " + describe(v.dim));
+  return false;
+}
+
+bool Resolver::expect_vector(const Value& v, std::size_t n, Dimension want, const std::string& what) {
+  if (v.kind != Value::Kind::vector || v.items.size() != n) {
+    diags_.error("L08", v.loc, what + " needs a vector of " + std::to_string(n) + " values of " + describe(want));
+    return false;
+  }
+  Value q = v;
+  q.kind = Value::Kind::quantity;
+  return expect_dim(q, want, what);
+}
+
+std::optional<Vec3> Resolver::vec3(int file, const ast::Expr& e, const Scope& scope, Dimension want,
+                                   const std::string& what) {
+  const Value v = eval(file, e, scope);
+  if (v.kind == Value::Kind::invalid) return std::nullopt;
+  if (!expect_vector(v, 3, want, what)) return std::nullopt;
+  return Vec3{v.items[0], v.items[1], v.items[2]};
+}
+
+// ---- values -------------------------------------------------------------------------------
+
+std::optional<Quantity> Resolver::unit_value(int file, const std::string& unit, SourceLoc at) {
+  UnitParseError err{};
+  if (auto q = units_.parse(unit, &err)) return q;
+  (void)file;
+  std::string hint;
+  if (param_index_.count(err.symbol)) {
+    hint = "'" + err.symbol + "' is a parameter: write '* " + err.symbol + "' to multiply by it";
+  } else {
+    const std::string near = nearest_name(err.symbol, units_.symbols());
+    if (!near.empty()) hint = "did you mean '" + near + "'?";
+  }
+  diags_.error("L02", {at.file, at.offset}, "unknown unit '" + err.symbol + "'", hint);
+  return std::nullopt;
+}
+
+Value Resolver::eval_number(int file, const ast::Number& n) {
+  Value v;
+  v.loc = loc(file, n);
+  v.kind = Value::Kind::quantity;
+  v.si = n.value;
+  if (n.unit.empty()) {
+    v.bare = true;
+    return v;
+  }
+  // The unit starts after the number text; find it for the caret.
+  const std::string& text = out_.sources.file(file).text;
+  const std::size_t at = text.find(n.unit, n.offset);
+  const auto q = unit_value(file, n.unit, {file, at == std::string::npos ? n.offset : at});
+  if (!q) {
+    v.kind = Value::Kind::invalid;
+    return v;
+  }
+  v.si *= q->si;
+  v.dim = q->dim;
+  return v;
+}
+
+Value Resolver::combine(const std::string& op, Value a, Value b, SourceLoc at) {
+  Value r;
+  r.loc = a.loc;
+  if (a.kind == Value::Kind::invalid || b.kind == Value::Kind::invalid) return r;
+  if (a.kind != Value::Kind::quantity || b.kind != Value::Kind::quantity) {
+    diags_.error("L08", at, "operator '" + op + "' needs numbers");
+    return r;
+  }
+  r.kind = Value::Kind::quantity;
+  if (op == "*" || op == "/") {
+    r.si = op == "*" ? a.si * b.si : a.si / b.si;
+    r.dim = op == "*" ? a.dim * b.dim : a.dim / b.dim;
+    r.bare = a.bare && b.bare;
+    return r;
+  }
+  if (!(a.dim == b.dim)) {
+    diags_.error("L08", at, "dimension mismatch: cannot " + std::string(op == "+" ? "add " : "subtract ") +
+                                describe(b.dim) + (op == "+" ? " to " : " from ") + describe(a.dim));
+    r.kind = Value::Kind::invalid;
+    return r;
+  }
+  r.si = op == "+" ? a.si + b.si : a.si - b.si;
+  r.dim = a.dim;
+  r.bare = a.bare && b.bare;
+  return r;
+}
+
+Value Resolver::eval(int file, const ast::Expr& e, const Scope& scope) {
+  Value v = eval(file, e.first, scope);
+  for (const auto& op : e.rest) {
+    if (op.op == "+" || op.op == "-" || op.op == "*" || op.op == "/") {
+      v = combine(op.op, v, eval(file, op.operand, scope), loc(file, op));
+    } else {
+      diags_.error("L08", loc(file, op), "a condition ('" + op.op + "') is not allowed here; a value is expected");
+      return {};
+    }
+  }
+  return v;
+}
+
+Value Resolver::eval(int file, const ast::Operand& o, const Scope& scope) {
+  struct Visitor {
+    Resolver& r;
+    int file;
+    const Scope& scope;
+    Value operator()(const ast::Number& n) const { return r.eval_number(file, n); }
+    Value operator()(const ast::StringLit& s) const {
+      Value v;
+      v.kind = Value::Kind::string;
+      v.text = s.text;
+      v.loc = {file, s.offset};
+      return v;
+    }
+    Value operator()(const ast::Ref& ref) const {
+      Value v;
+      v.loc = {file, ref.offset};
+      if (ref.tail.empty()) {
+        if (const auto it = scope.params.find(ref.head); it != scope.params.end()) {
+          v = it->second;
+          v.loc = {file, ref.offset};
+          return v;
+        }
+        if (const auto it = r.param_index_.find(ref.head); it != r.param_index_.end()) {
+          const Parameter& p = r.doc_.parameters[it->second];
+          v.kind = Value::Kind::quantity;
+          v.si = p.value;
+          v.dim = p.dim;
+          return v;
+        }
+      }
+      v.kind = Value::Kind::symbol;
+      v.text = r.qualify(ref.head, scope);
+      for (const auto& t : ref.tail) v.text += "." + t;
+      return v;
+    }
+    Value operator()(const x3::forward_ast<ast::Call>& c) const {
+      Value v;
+      v.kind = Value::Kind::call;
+      v.text = c.get().name;
+      v.loc = {file, c.get().offset};
+      for (const auto& a : c.get().args) v.args.push_back(r.eval(file, a, scope));
+      return v;
+    }
+    Value operator()(const x3::forward_ast<ast::Vector>& vec) const {
+      Value v;
+      v.kind = Value::Kind::vector;
+      v.loc = {file, vec.get().offset};
+      std::optional<Quantity> unit;
+      if (!vec.get().unit.empty()) {
+        const std::string& text = r.out_.sources.file(file).text;
+        const std::size_t at = text.find(vec.get().unit, text.find(']', vec.get().offset));
+        unit = r.unit_value(file, vec.get().unit, {file, at});
+        if (!unit) return Value{};
+      }
+      bool first = true;
+      for (const auto& item : vec.get().items) {
+        Value x = r.eval(file, item, scope);
+        if (x.kind == Value::Kind::invalid) return Value{};
+        if (x.kind != Value::Kind::quantity) {
+          r.diags_.error("L08", x.loc, "vector items must be numbers");
+          return Value{};
+        }
+        if (unit) {
+          x.si *= unit->si;
+          x.dim = x.dim * unit->dim;
+          x.bare = false;
+        }
+        if (first) {
+          v.dim = x.dim;
+          v.bare = x.bare;
+          first = false;
+        } else if (!(x.dim == v.dim)) {
+          r.diags_.error("L08", x.loc, "dimension mismatch in vector: " + describe(x.dim) + " among " + describe(v.dim));
+          return Value{};
+        }
+        v.items.push_back(x.si);
+      }
+      return v;
+    }
+    Value operator()(const x3::forward_ast<ast::Unary>& u) const {
+      Value x = r.eval(file, u.get().operand, scope);
+      if (u.get().op == "-" && x.kind == Value::Kind::quantity) {
+        x.si = -x.si;
+        return x;
+      }
+      if (u.get().op == "-" && x.kind == Value::Kind::vector) {
+        for (auto& i : x.items) i = -i;
+        return x;
+      }
+      if (x.kind != Value::Kind::invalid)
+        r.diags_.error("L08", {file, u.get().offset}, "'" + u.get().op + "' is not allowed here; a value is expected");
+      return Value{};
+    }
+    Value operator()(const x3::forward_ast<ast::Expr>& e) const { return r.eval(file, e.get(), scope); }
+  };
+  return boost::apply_visitor(Visitor{*this, file, scope}, o);
+}
+
+// ---- conditions ---------------------------------------------------------------------------
+
+std::optional<Expr> Resolver::cond_ref(int file, const ast::Ref& r, const Scope& scope) {
+  Expr e;
+  e.loc = {file, r.offset};
+  if (r.head == "all done" && r.tail.empty()) {
+    e.op = Expr::Op::all_done;
+    return e;
+  }
+  if (r.head == "time" && r.tail.empty()) {
+    e.op = Expr::Op::time;
+    e.dim = d::time;
+    return e;
+  }
+  if (r.tail.empty() && (param_index_.count(r.head) || scope.params.count(r.head))) {
+    const Value v = eval(file, ast::Operand(r), scope);
+    if (v.kind != Value::Kind::quantity) return std::nullopt;
+    e.op = Expr::Op::constant;
+    e.value = v.si;
+    e.dim = v.dim;
+    return e;
+  }
+  const std::string path = qualify(r.head, scope) + [&] {
+    std::string s;
+    for (const auto& t : r.tail) s += "." + t;
+    return s;
+  }();
+  std::string entity, rest;
+  if (!split_entity(path, entity, rest)) {
+    std::vector<std::string> names = entity_names();
+    for (const auto& p : param_index_) names.push_back(p.first);
+    const std::string near = nearest_name(qualify(r.head, scope), names);
+    diags_.error("L02", e.loc, "undefined name '" + r.head + "'",
+                 near.empty() ? std::string() : "did you mean '" + near + "'?");
+    return std::nullopt;
+  }
+  const Entity& ent = entities_.at(entity);
+  TargetKind tk = TargetKind::none;
+  Dimension coord = d::none;
+  switch (ent.kind) {
+    case EntityKind::joint:
+      tk = TargetKind::joint;
+      if (const Joint* j = doc_.model.joint(entity)) coord = j->coordinate_dimension();
+      break;
+    case EntityKind::wire: tk = TargetKind::wire; coord = d::length; break;
+    case EntityKind::body: tk = TargetKind::body; break;
+    default: break;
+  }
+  const auto obs = manifests_.observables(tk);
+  std::vector<std::string> names;
+  for (const auto& o : obs) {
+    names.push_back(o.name);
+    if (o.name == rest) {
+      e.op = Expr::Op::observable;
+      e.target = entity;
+      e.observable = rest;
+      e.dim = o.per_coordinate ? o.dimension * coord : o.dimension;
+      return e;
+    }
+  }
+  if (rest.empty()) {
+    diags_.error("L02", e.loc, "'" + entity + "' is not a value: name one of its observables",
+                 names.empty() ? std::string() : "e.g. '" + entity + "." + names.front() + "'");
+    return std::nullopt;
+  }
+  const std::string near = nearest_name(rest, names);
+  diags_.error("L02", e.loc, "unknown observable '" + rest + "' of " + plugin::to_string(tk) + " '" + entity + "'",
+               near.empty() ? std::string() : "did you mean '" + entity + "." + near + "'?");
+  return std::nullopt;
+}
+
+std::optional<Expr> Resolver::cond_op(const std::string& op, Expr a, Expr b, SourceLoc at) {
+  static const std::map<std::string, Expr::Op> ops = {
+      {"+", Expr::Op::add}, {"-", Expr::Op::sub}, {"*", Expr::Op::mul}, {"/", Expr::Op::div},
+      {"<", Expr::Op::lt},  {"<=", Expr::Op::le}, {">", Expr::Op::gt},  {">=", Expr::Op::ge},
+      {"==", Expr::Op::eq}, {"!=", Expr::Op::ne}, {"reaches", Expr::Op::reaches},
+      {"and", Expr::Op::and_}, {"or", Expr::Op::or_}};
+  Expr e;
+  e.op = ops.at(op);
+  e.loc = at;
+  if (e.op == Expr::Op::and_ || e.op == Expr::Op::or_) {
+    for (const Expr* x : {&a, &b})
+      if (!x->is_boolean()) {
+        diags_.error("L08", x->loc, "'" + op + "' needs conditions on both sides");
+        return std::nullopt;
+      }
+  } else {
+    for (const Expr* x : {&a, &b})
+      if (x->is_boolean()) {
+        diags_.error("L08", x->loc, "a condition cannot be used as a value of '" + op + "'");
+        return std::nullopt;
+      }
+    if (e.op == Expr::Op::mul || e.op == Expr::Op::div) {
+      e.dim = e.op == Expr::Op::mul ? a.dim * b.dim : a.dim / b.dim;
+    } else if (!(a.dim == b.dim)) {
+      const bool bare = (b.op == Expr::Op::constant && b.dim.dimensionless()) ||
+                        (a.op == Expr::Op::constant && a.dim.dimensionless());
+      const bool relation = e.op != Expr::Op::add && e.op != Expr::Op::sub;
+      if (bare) {
+        const Expr& typed = b.dim.dimensionless() ? a : b;
+        diags_.error("L08", b.dim.dimensionless() ? b.loc : a.loc,
+                     "bare number where a unit is required: compared with " + describe(typed.dim),
+                     "write the unit after the number");
+      } else {
+        diags_.error("L08", at,
+                     std::string("dimension mismatch: ") + (relation ? "comparing " : "combining ") +
+                         describe(a.dim) + " with " + describe(b.dim));
+      }
+      return std::nullopt;
+    } else if (e.op == Expr::Op::add || e.op == Expr::Op::sub) {
+      e.dim = a.dim;
+    }
+    if (e.op == Expr::Op::reaches && a.op != Expr::Op::observable) {
+      diags_.error("L08", a.loc, "'reaches' needs an observable on its left, such as J1.angle");
+      return std::nullopt;
+    }
+  }
+  // Fold constant arithmetic so that `0.9 * SWL` is one constant.
+  if (a.op == Expr::Op::constant && b.op == Expr::Op::constant && !e.is_boolean()) {
+    Expr c;
+    c.op = Expr::Op::constant;
+    c.dim = e.dim;
+    c.loc = a.loc;
+    switch (e.op) {
+      case Expr::Op::add: c.value = a.value + b.value; break;
+      case Expr::Op::sub: c.value = a.value - b.value; break;
+      case Expr::Op::mul: c.value = a.value * b.value; break;
+      default: c.value = a.value / b.value; break;
+    }
+    return c;
+  }
+  e.args = {std::move(a), std::move(b)};
+  return e;
+}
+
+std::optional<Expr> Resolver::cond(int file, const ast::Expr& ex, const Scope& scope) {
+  auto acc = cond(file, ex.first, scope);
+  for (const auto& op : ex.rest) {
+    auto rhs = cond(file, op.operand, scope);
+    if (!acc || !rhs) return std::nullopt;
+    acc = cond_op(op.op, std::move(*acc), std::move(*rhs), loc(file, op));
+  }
+  return acc;
+}
+
+std::optional<Expr> Resolver::cond(int file, const ast::Operand& o, const Scope& scope) {
+  struct Visitor {
+    Resolver& r;
+    int file;
+    const Scope& scope;
+    std::optional<Expr> constant(const Value& v) const {
+      if (v.kind != Value::Kind::quantity) {
+        if (v.kind != Value::Kind::invalid) r.diags_.error("L08", v.loc, "a number or an observable is expected here");
+        return std::nullopt;
+      }
+      Expr e;
+      e.op = Expr::Op::constant;
+      e.value = v.si;
+      e.dim = v.dim;
+      e.loc = v.loc;
+      return e;
+    }
+    std::optional<Expr> operator()(const ast::Number& n) const { return constant(r.eval_number(file, n)); }
+    std::optional<Expr> operator()(const ast::Ref& ref) const { return r.cond_ref(file, ref, scope); }
+    std::optional<Expr> operator()(const ast::StringLit& s) const {
+      r.diags_.error("L08", {file, s.offset}, "a string is not a condition");
+      return std::nullopt;
+    }
+    std::optional<Expr> operator()(const x3::forward_ast<ast::Call>& c) const {
+      r.diags_.error("L02", {file, c.get().offset}, "unknown function '" + c.get().name + "' in a condition");
+      return std::nullopt;
+    }
+    std::optional<Expr> operator()(const x3::forward_ast<ast::Vector>& v) const {
+      r.diags_.error("L08", {file, v.get().offset}, "a vector is not allowed in a condition");
+      return std::nullopt;
+    }
+    std::optional<Expr> operator()(const x3::forward_ast<ast::Unary>& u) const {
+      auto x = r.cond(file, u.get().operand, scope);
+      if (!x) return std::nullopt;
+      const SourceLoc at{file, u.get().offset};
+      Expr e;
+      e.loc = at;
+      if (u.get().op == "-") {
+        if (x->is_boolean()) {
+          r.diags_.error("L08", at, "cannot negate a condition; use 'not'");
+          return std::nullopt;
+        }
+        if (x->op == Expr::Op::constant) {
+          x->value = -x->value;
+          x->loc = at;
+          return x;
+        }
+        e.op = Expr::Op::neg;
+        e.dim = x->dim;
+      } else if (u.get().op == "not") {
+        if (!x->is_boolean()) {
+          r.diags_.error("L08", x->loc, "'not' needs a condition");
+          return std::nullopt;
+        }
+        e.op = Expr::Op::not_;
+      } else {  // elapsed
+        if (!(x->dim == d::time) || x->op != Expr::Op::constant) {
+          r.diags_.error("L08", x->loc, x->dim.dimensionless() && x->op == Expr::Op::constant
+                                            ? "bare number where a unit is required: elapsed needs time (s)"
+                                            : "dimension mismatch: elapsed needs a constant time (s), got " + describe(x->dim));
+          return std::nullopt;
+        }
+        e.op = Expr::Op::elapsed;
+        e.value = x->value;
+        e.dim = d::time;
+        return e;
+      }
+      e.args.push_back(std::move(*x));
+      return e;
+    }
+    std::optional<Expr> operator()(const x3::forward_ast<ast::Expr>& e) const { return r.cond(file, e.get(), scope); }
+  };
+  return boost::apply_visitor(Visitor{*this, file, scope}, o);
+}
+
+// ---- declarations -------------------------------------------------------------------------
+
+void Resolver::declare_unit(int file, const ast::NamedValue& nv) {
+  const SourceLoc at = loc(file, nv.name);
+  if (units_.contains(nv.name.name)) {
+    const auto it = unit_decls_.find(nv.name.name);
+    diags_.error("L03", at, "duplicate unit '" + nv.name.name + "' (" +
+                                (it == unit_decls_.end() ? std::string("a built-in unit")
+                                                         : "first defined at " + where(it->second)) + ")");
+    return;
+  }
+  const Value v = eval(file, nv.value, Scope{});
+  if (v.kind != Value::Kind::quantity) {
+    if (v.kind != Value::Kind::invalid) diags_.error("L08", v.loc, "a unit must be defined by a quantity");
+    return;
+  }
+  units_.add(nv.name.name, {v.si, v.dim});
+  unit_decls_[nv.name.name] = at;
+}
+
+void Resolver::declare_param(int file, const ast::NamedValue& nv) {
+  const SourceLoc at = loc(file, nv.name);
+  const std::string& name = nv.name.name;
+  if (const auto it = param_index_.find(name); it != param_index_.end()) {
+    diags_.error("L03", at, "duplicate parameter '" + name + "' (first defined at " +
+                                where(doc_.parameters[it->second].loc) + ")");
+    return;
+  }
+  if (units_.contains(name)) {
+    diags_.error("L03", at, "parameter '" + name + "' shadows the unit '" + name + "'",
+                 "choose another name; '2 " + name + "' would read as a unit");
+    return;
+  }
+  const Value v = eval(file, nv.value, Scope{});
+  if (v.kind != Value::Kind::quantity) {
+    if (v.kind != Value::Kind::invalid) diags_.error("L08", v.loc, "a parameter must be a quantity");
+    return;
+  }
+  param_index_[name] = doc_.parameters.size();
+  doc_.parameters.push_back({name, v.si, v.dim, false, at});
+}
+
+void Resolver::apply_overrides() {
+  for (const auto& [name, text] : options_.overrides) {
+    // The override gets a pseudo file, so that its errors have a caret too.
+    const std::string line = name + "=" + text;
+    const int file = out_.sources.add("<command line>", line);
+    const SourceLoc name_at{file, 0};
+    const auto it = param_index_.find(name);
+    if (it == param_index_.end()) {
+      std::vector<std::string> names;
+      for (const auto& p : param_index_) names.push_back(p.first);
+      const std::string near = nearest_name(name, names);
+      diags_.error("L02", name_at, "--set: undefined parameter '" + name + "'",
+                   near.empty() ? std::string() : "did you mean '" + near + "'?");
+      continue;
+    }
+    ast::Expr e;
+    std::string error;
+    if (!parse_expression(std::string_view(out_.sources.file(file).text).substr(name.size() + 1), e, error)) {
+      diags_.error("L01", {file, name.size() + 1}, "--set " + name + ": " + error);
+      continue;
+    }
+    // Offsets from parse_expression are relative to the value: shift into the line.
+    struct Shift {
+      std::size_t by;
+      void operator()(ast::Expr& x) const {
+        x.offset += by;
+        operand(x.first);
+        for (auto& o : x.rest) {
+          o.offset += by;
+          operand(o.operand);
+        }
+      }
+      void operand(ast::Operand& o) const {
+        if (auto* n = boost::get<ast::Number>(&o)) n->offset += by;
+        else if (auto* r = boost::get<ast::Ref>(&o)) r->offset += by;
+        else if (auto* e = boost::get<x3::forward_ast<ast::Expr>>(&o)) (*this)(e->get());
+        else if (auto* u = boost::get<x3::forward_ast<ast::Unary>>(&o)) {
+          u->get().offset += by;
+          operand(u->get().operand);
+        }
+      }
+    };
+    Shift{name.size() + 1}(e);
+    Parameter& p = doc_.parameters[it->second];
+    const Value v = eval(file, e, Scope{});
+    if (v.kind == Value::Kind::invalid) continue;
+    if (v.kind != Value::Kind::quantity || !(v.dim == p.dim)) {
+      if (v.bare && !p.dim.dimensionless())
+        diags_.error("L08", v.loc, "bare number where a unit is required: --set " + name + " needs " + describe(p.dim));
+      else
+        diags_.error("L08", v.loc, "dimension mismatch: --set " + name + " needs " + describe(p.dim) + ", got " + describe(v.dim));
+      continue;
+    }
+    p.value = v.si;
+    p.overridden = true;
+  }
+}
+
+bool Resolver::setting(int file, const ast::Property& p, const plugin::SettingSpec& spec,
+                       Dimension coordinate, const Scope& scope, Setting& out) {
+  out.name = spec.name;
+  out.kind = spec.kind;
+  out.loc = loc(file, p.value);
+  const Value v = eval(file, p.value, scope);
+  if (v.kind == Value::Kind::invalid) return false;
+  const Dimension want = spec.per_coordinate ? spec.dimension * coordinate : spec.dimension;
+  out.dim = want;
+  switch (spec.kind) {
+    case ValueKind::quantity: {
+      if (!expect_dim(v, want, "'" + spec.name + "'")) return false;
+      out.value = v.si;
+      if ((spec.min && v.si < *spec.min) || (spec.max && v.si > *spec.max)) {
+        diags_.error("L07", v.loc, "'" + spec.name + "' = " + fmt_num(v.si) + " is outside its range [" +
+                                       (spec.min ? fmt_num(*spec.min) : "-inf") + ", " +
+                                       (spec.max ? fmt_num(*spec.max) : "inf") + "] (SI)");
+        return false;
+      }
+      return true;
+    }
+    case ValueKind::vector3:
+      if (!expect_vector(v, 3, want, "'" + spec.name + "'")) return false;
+      out.vector = {v.items[0], v.items[1], v.items[2]};
+      return true;
+    case ValueKind::symbol: {
+      if (v.kind != Value::Kind::symbol ||
+          std::find(spec.choices.begin(), spec.choices.end(), v.text) == spec.choices.end()) {
+        std::string list;
+        for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
+        const std::string near = v.kind == Value::Kind::symbol ? nearest_name(v.text, spec.choices) : std::string();
+        diags_.error("L02", v.loc, "'" + spec.name + "' must be one of: " + list,
+                     near.empty() ? std::string() : "did you mean '" + near + "'?");
+        return false;
+      }
+      out.symbol = v.text;
+      return true;
+    }
+    case ValueKind::reference:
+      if (v.kind != Value::Kind::symbol) {
+        diags_.error("L08", v.loc, "'" + spec.name + "' needs a name from the model");
+        return false;
+      }
+      out.symbol = v.text;
+      return true;
+  }
+  return false;
+}
+
+void Resolver::model_block(int file, const ast::Block& b, const Scope& scope, Multibody* group) {
+  const std::string& kind = b.kind.name;
+  const SourceLoc at = loc(file, b.kind);
+  auto one_name = [&](std::string& name) {
+    if (b.names.size() != 1) {
+      diags_.error("L01", at, "'" + kind + "' needs exactly one name");
+      return false;
+    }
+    name = scope.prefix + b.names[0].name;
+    return true;
+  };
+  std::string name;
+  if (kind == "body") {
+    if (!one_name(name)) return;
+    if (!declare(name, EntityKind::body, loc(file, b.names[0]))) return;
+    body_block(file, b, scope, name);
+    if (group) group->bodies.push_back(name);
+  } else if (kind == "joint") {
+    if (!one_name(name)) return;
+    if (!declare(name, EntityKind::joint, loc(file, b.names[0]))) return;
+    joint_block(file, b, scope, name);
+    if (group) group->joints.push_back(name);
+  } else if (kind == "wire") {
+    if (!one_name(name)) return;
+    if (!declare(name, EntityKind::wire, loc(file, b.names[0]))) return;
+    wire_block(file, b, scope, name);
+  } else if (kind == "multibody") {
+    if (!one_name(name)) return;
+    if (!declare(name, EntityKind::multibody, loc(file, b.names[0]))) return;
+    Multibody mb;
+    mb.name = name;
+    mb.loc = loc(file, b.names[0]);
+    for (const auto& item : b.items) {
+      if (const auto* nested = boost::get<x3::forward_ast<ast::Block>>(&item)) {
+        model_block(file, nested->get(), scope, &mb);
+      } else {
+        const ast::Located& l = boost::get<ast::Property>(&item)
+                                    ? static_cast<const ast::Located&>(boost::get<ast::Property>(item))
+                                    : static_cast<const ast::Located&>(boost::get<ast::PointDecl>(item));
+        diags_.error("L01", loc(file, l), "a multibody holds bodies and joints only");
+      }
+    }
+    doc_.model.multibodies.push_back(std::move(mb));
+  } else if (kind == "force") {
+    force_block(file, b, scope);
+  } else if (kind == "integrator") {
+    integrator_block(file, b, scope);
+  } else if (kind == "init") {
+    init_block(file, b, scope);
+  } else {
+    static const std::vector<std::string> kinds = {"body", "joint", "wire", "multibody", "force", "integrator", "init"};
+    const std::string near = nearest_name(kind, kinds);
+    diags_.error("L02", at, "unknown declaration '" + kind + "'",
+                 near.empty() ? std::string() : "did you mean '" + near + "'?");
+  }
+}
+
+// Iterates the `key = value` items of a block, reporting keys not in `known`.
+template <class F>
+void properties(Resolver* self, Diagnostics& diags, int file, const ast::Block& b,
+                const std::vector<std::string>& known, const std::string& what, F&& f) {
+  (void)self;
+  for (const auto& item : b.items) {
+    const auto* p = boost::get<ast::Property>(&item);
+    if (!p) continue;
+    const std::string key = p->key.head;
+    if (!p->key.tail.empty() || std::find(known.begin(), known.end(), key) == known.end()) {
+      const std::string near = nearest_name(key, known);
+      diags.error("L02", {file, p->key.offset}, "unknown property '" + key + "' of " + what,
+                  near.empty() ? std::string() : "did you mean '" + near + "'?");
+      continue;
+    }
+    f(key, *p);
+  }
+}
+
+void Resolver::body_block(int file, const ast::Block& b, const Scope& scope, const std::string& name) {
+  Body body;
+  body.name = name;
+  body.loc = loc(file, b.names[0]);
+  std::optional<double> density;
+  std::optional<Vec3> diag, products;
+  SourceLoc inertia_loc = body.loc, mass_loc = body.loc;
+  auto shape_of = [&](const Value& v, Shape& s) {
+    if (v.kind != Value::Kind::call) {
+      diags_.error("L08", v.loc, "a shape is box(x, y, z), cylinder(radius, length) or sphere(radius)");
+      return;
+    }
+    const std::size_t n = v.text == "box" ? 3 : v.text == "cylinder" ? 2 : v.text == "sphere" ? 1 : 0;
+    if (n == 0) {
+      const std::string near = nearest_name(v.text, {"box", "cylinder", "sphere"});
+      diags_.error("L02", v.loc, "unknown shape '" + v.text + "'", near.empty() ? "" : "did you mean '" + near + "'?");
+      return;
+    }
+    if (v.args.size() != n) {
+      diags_.error("L08", v.loc, v.text + " needs " + std::to_string(n) + " lengths");
+      return;
+    }
+    for (const auto& a : v.args)
+      if (!expect_dim(a, d::length, v.text + " size")) return;
+    s.kind = v.text == "box" ? ShapeKind::box : v.text == "cylinder" ? ShapeKind::cylinder : ShapeKind::sphere;
+    if (s.kind == ShapeKind::box) s.size = {v.args[0].si, v.args[1].si, v.args[2].si};
+    if (s.kind == ShapeKind::cylinder) s.size = {v.args[0].si, v.args[0].si, v.args[1].si};
+    if (s.kind == ShapeKind::sphere) s.size = {v.args[0].si, v.args[0].si, v.args[0].si};
+  };
+  bool has_mass = false;
+  properties(this, diags_, file, b, {"mass", "density", "com", "inertia", "products", "shape", "display", "fixed"},
+             "body '" + name + "'", [&](const std::string& key, const ast::Property& p) {
+               const Value v = eval(file, p.value, scope);
+               if (v.kind == Value::Kind::invalid) return;
+               if (key == "mass") {
+                 if (expect_dim(v, d::mass, "mass")) body.mass = v.si, has_mass = true;
+                 mass_loc = v.loc;
+               } else if (key == "density") {
+                 if (expect_dim(v, d::density, "density")) density = v.si;
+                 mass_loc = v.loc;
+               } else if (key == "com") {
+                 if (expect_vector(v, 3, d::length, "com")) body.com = {v.items[0], v.items[1], v.items[2]};
+               } else if (key == "inertia") {
+                 inertia_loc = v.loc;
+                 if (expect_vector(v, 3, d::inertia, "inertia")) diag = Vec3{v.items[0], v.items[1], v.items[2]};
+               } else if (key == "products") {
+                 if (expect_vector(v, 3, d::inertia, "products of inertia"))
+                   products = Vec3{v.items[0], v.items[1], v.items[2]};
+               } else if (key == "shape") {
+                 shape_of(v, body.shape);
+               } else if (key == "display") {
+                 shape_of(v, body.display);
+               } else if (key == "fixed") {
+                 if (v.kind != Value::Kind::symbol || (v.text != "true" && v.text != "false"))
+                   diags_.error("L08", v.loc, "'fixed' is true or false");
+                 else
+                   body.fixed = v.text == "true";
+               }
+             });
+  for (const auto& item : b.items) {
+    if (const auto* pt = boost::get<ast::PointDecl>(&item)) {
+      const SourceLoc pat = loc(file, pt->name);
+      if (std::any_of(body.points.begin(), body.points.end(), [&](const Point& q) { return q.name == pt->name.name; })) {
+        diags_.error("L03", pat, "duplicate point '" + pt->name.name + "' on body '" + name + "'");
+        continue;
+      }
+      if (auto pos = vec3(file, pt->position, scope, d::length, "point position"))
+        body.points.push_back({pt->name.name, *pos, pat});
+    } else if (const auto* nb = boost::get<x3::forward_ast<ast::Block>>(&item)) {
+      diags_.error("L01", loc(file, nb->get().kind), "a body holds properties and points, not '" + nb->get().kind.name + "' blocks");
+    }
+  }
+  // Mass from density and shape volume.
+  const Vec3 s = body.shape.size;
+  double volume = 0;
+  if (body.shape.kind == ShapeKind::box) volume = s[0] * s[1] * s[2];
+  if (body.shape.kind == ShapeKind::cylinder) volume = M_PI * s[0] * s[0] * s[2];
+  if (body.shape.kind == ShapeKind::sphere) volume = 4.0 / 3.0 * M_PI * s[0] * s[0] * s[0];
+  if (density && !has_mass) {
+    if (volume <= 0) diags_.error("L04", mass_loc, "density needs a shape to give the volume");
+    body.mass = *density * volume;
+  }
+  if (!body.fixed && body.mass <= 0 && (has_mass || density))
+    diags_.error("L17", mass_loc, "inertia is not physical: body '" + name + "' has mass " + fmt_num(body.mass) + " kg");
+  if (diag) {
+    body.inertia.ixx = (*diag)[0];
+    body.inertia.iyy = (*diag)[1];
+    body.inertia.izz = (*diag)[2];
+  } else if (body.shape.kind != ShapeKind::none) {
+    const double m = body.mass;
+    if (body.shape.kind == ShapeKind::box) {
+      body.inertia.ixx = m / 12 * (s[1] * s[1] + s[2] * s[2]);
+      body.inertia.iyy = m / 12 * (s[0] * s[0] + s[2] * s[2]);
+      body.inertia.izz = m / 12 * (s[0] * s[0] + s[1] * s[1]);
+    } else if (body.shape.kind == ShapeKind::cylinder) {
+      body.inertia.ixx = body.inertia.iyy = m / 12 * (3 * s[0] * s[0] + s[2] * s[2]);
+      body.inertia.izz = m / 2 * s[0] * s[0];
+    } else {
+      body.inertia.ixx = body.inertia.iyy = body.inertia.izz = 0.4 * m * s[0] * s[0];
+    }
+  } else if (!body.fixed && (has_mass || density)) {
+    diags_.error("L04", body.loc, "body '" + name + "' has a mass but neither inertia nor shape");
+  }
+  if (products) {
+    body.inertia.ixy = (*products)[0];
+    body.inertia.ixz = (*products)[1];
+    body.inertia.iyz = (*products)[2];
+  }
+  if (!body.fixed) {
+    // Physical inertia: positive definite, principal moments obey the triangle inequality.
+    const Inertia& I = body.inertia;
+    const double m1 = I.ixx, m2 = I.ixx * I.iyy - I.ixy * I.ixy;
+    const double m3 = I.ixx * (I.iyy * I.izz - I.iyz * I.iyz) - I.ixy * (I.ixy * I.izz - I.iyz * I.ixz) +
+                      I.ixz * (I.ixy * I.iyz - I.iyy * I.ixz);
+    const double tol = 1e-12 * std::max({1.0, std::abs(I.ixx), std::abs(I.iyy), std::abs(I.izz)});
+    if (diag || products) {
+      if (m1 <= 0 || m2 <= 0 || m3 <= 0) {
+        diags_.error("L17", inertia_loc, "inertia is not physical: the inertia matrix of body '" + name + "' is not positive definite");
+      } else if (I.ixx + I.iyy < I.izz - tol || I.iyy + I.izz < I.ixx - tol || I.izz + I.ixx < I.iyy - tol) {
+        diags_.error("L17", inertia_loc,
+                     "inertia is not physical: the moments of body '" + name + "' violate the triangle inequality (" +
+                         fmt_num(I.ixx) + ", " + fmt_num(I.iyy) + ", " + fmt_num(I.izz) + " kg.m^2)",
+                     "each moment must not exceed the sum of the other two");
+      }
+    }
+  }
+  doc_.model.bodies.push_back(std::move(body));
+}
+
+void Resolver::joint_block(int file, const ast::Block& b, const Scope& scope, const std::string& name) {
+  Joint j;
+  j.name = name;
+  j.loc = loc(file, b.names[0]);
+  // The kind decides the dimension of limits and damping: read it first.
+  for (const auto& item : b.items)
+    if (const auto* p = boost::get<ast::Property>(&item); p && p->key.head == "kind") {
+      const Value v = eval(file, p->value, Scope{});
+      static const std::vector<std::string> kinds = {"revolute", "prismatic", "fixed", "spherical", "free"};
+      const auto it = std::find(kinds.begin(), kinds.end(), v.text);
+      if (v.kind != Value::Kind::symbol || it == kinds.end()) {
+        const std::string near = nearest_name(v.text, kinds);
+        diags_.error("L02", v.loc, "unknown joint kind '" + v.text + "'", near.empty() ? "" : "did you mean '" + near + "'?");
+      } else {
+        j.kind = static_cast<JointKind>(it - kinds.begin());
+      }
+    }
+  const Dimension coord = j.coordinate_dimension();
+  auto body_ref = [&](const Value& v, std::string& out_name) {
+    if (v.kind != Value::Kind::symbol) {
+      diags_.error("L08", v.loc, "a body name is expected");
+      return;
+    }
+    out_name = v.text;
+    // Bodies may be declared later in the file: checked after all blocks are read.
+  };
+  properties(this, diags_, file, b,
+             {"kind", "parent", "child", "axis", "origin", "origin_rpy", "child_origin", "child_rpy", "limits", "damping"},
+             "joint '" + name + "'", [&](const std::string& key, const ast::Property& p) {
+               if (key == "kind") return;
+               const Value v = eval(file, p.value, scope);
+               if (v.kind == Value::Kind::invalid) return;
+               if (key == "parent") body_ref(v, j.parent);
+               else if (key == "child") body_ref(v, j.child);
+               else if (key == "axis") {
+                 if (expect_vector(v, 3, d::none, "axis")) {
+                   const double n = std::sqrt(v.items[0] * v.items[0] + v.items[1] * v.items[1] + v.items[2] * v.items[2]);
+                   if (n <= 0) diags_.error("L07", v.loc, "the joint axis must not be zero");
+                   else j.axis = {v.items[0] / n, v.items[1] / n, v.items[2] / n};
+                 }
+               } else if (key == "origin") {
+                 if (expect_vector(v, 3, d::length, "origin")) j.parent_frame.position = {v.items[0], v.items[1], v.items[2]};
+               } else if (key == "origin_rpy") {
+                 if (expect_vector(v, 3, d::angle, "origin_rpy")) j.parent_frame.rpy = {v.items[0], v.items[1], v.items[2]};
+               } else if (key == "child_origin") {
+                 if (expect_vector(v, 3, d::length, "child_origin")) j.child_frame.position = {v.items[0], v.items[1], v.items[2]};
+               } else if (key == "child_rpy") {
+                 if (expect_vector(v, 3, d::angle, "child_rpy")) j.child_frame.rpy = {v.items[0], v.items[1], v.items[2]};
+               } else if (key == "limits") {
+                 if (expect_vector(v, 2, coord, "limits of a " + std::string(to_string(j.kind)) + " joint")) {
+                   j.lower = v.items[0];
+                   j.upper = v.items[1];
+                   if (v.items[0] > v.items[1]) diags_.error("L07", v.loc, "joint limits are reversed (lower > upper)");
+                 }
+               } else if (key == "damping") {
+                 const Dimension want = j.kind == JointKind::prismatic ? d::damping : d::torque * d::time / d::angle;
+                 if (expect_dim(v, want, "damping of a " + std::string(to_string(j.kind)) + " joint")) j.damping = v.si;
+               }
+             });
+  doc_.model.joints.push_back(std::move(j));
+}
+
+void Resolver::wire_block(int file, const ast::Block& b, const Scope& scope, const std::string& name) {
+  Wire w;
+  w.name = name;
+  w.loc = loc(file, b.names[0]);
+  properties(this, diags_, file, b, {"from", "to", "length", "EA", "damping", "type", "parts"}, "wire '" + name + "'",
+             [&](const std::string& key, const ast::Property& p) {
+               const Value v = eval(file, p.value, scope);
+               if (v.kind == Value::Kind::invalid) return;
+               if (key == "from" || key == "to") {
+                 const auto dot = v.text.rfind('.');
+                 if (v.kind != Value::Kind::symbol || dot == std::string::npos) {
+                   diags_.error("L08", v.loc, "a wire end is a body point: Body.point");
+                   return;
+                 }
+                 (key == "from" ? w.from_body : w.to_body) = v.text.substr(0, dot);
+                 (key == "from" ? w.from_point : w.to_point) = v.text.substr(dot + 1);
+               } else if (key == "length") {
+                 if (expect_dim(v, d::length, "wire length")) {
+                   w.length0 = v.si;
+                   if (v.si <= 0) diags_.error("L07", v.loc, "wire length must be > 0 (got " + fmt_num(v.si) + " m)");
+                 }
+               } else if (key == "EA") {
+                 if (expect_dim(v, d::force, "EA (axial stiffness, e.g. in MN)")) w.ea = v.si;
+               } else if (key == "damping") {
+                 if (expect_dim(v, d::damping, "wire damping")) w.damping = v.si;
+               } else if (key == "type") {
+                 if (v.kind == Value::Kind::symbol && (v.text == "wire" || v.text == "spring"))
+                   w.type = v.text == "wire" ? WireType::wire : WireType::spring;
+                 else
+                   diags_.error("L02", v.loc, "wire type must be one of: wire, spring");
+               } else if (key == "parts") {
+                 if (v.kind != Value::Kind::quantity || !v.dim.dimensionless() || v.si < 1 || std::floor(v.si) != v.si)
+                   diags_.error("L08", v.loc, "parts must be a whole number >= 1");
+                 else
+                   w.parts = static_cast<int>(v.si);
+               }
+             });
+  doc_.model.wires.push_back(std::move(w));
+}
+
+void Resolver::force_block(int file, const ast::Block& b, const Scope& scope) {
+  const SourceLoc at = loc(file, b.kind);
+  if (b.names.size() != 2) {
+    diags_.error("L01", at, "a force module is declared as 'force <module> <name> { ... }'");
+    return;
+  }
+  ForceModule f;
+  f.kind = b.names[0].name;
+  f.name = scope.prefix + b.names[1].name;
+  f.loc = loc(file, b.names[1]);
+  const plugin::ForceModuleManifest* m = manifests_.force(f.kind);
+  if (!m) {
+    const std::string near = nearest_name(f.kind, manifests_.force_names());
+    diags_.error("L02", loc(file, b.names[0]), "unknown force module '" + f.kind + "'",
+                 near.empty() ? "" : "did you mean '" + near + "'?");
+    return;
+  }
+  if (!declare(f.name, EntityKind::force, f.loc)) return;
+  std::vector<std::string> known{"target"};
+  for (const auto& s : m->settings) known.push_back(s.name);
+  std::set<std::string> given;
+  properties(this, diags_, file, b, known, "force module '" + f.kind + "'", [&](const std::string& key, const ast::Property& p) {
+    given.insert(key);
+    if (key == "target") {
+      const Value v = eval(file, p.value, scope);
+      if (v.kind == Value::Kind::symbol) f.target = v.text;
+      else if (v.kind != Value::Kind::invalid) diags_.error("L08", v.loc, "target needs a name");
+      return;
+    }
+    for (const auto& spec : m->settings)
+      if (spec.name == key) {
+        Setting s;
+        if (setting(file, p, spec, d::none, scope, s)) f.settings.push_back(s);
+      }
+  });
+  for (const auto& spec : m->settings)
+    if (spec.required && !given.count(spec.name))
+      diags_.error("L04", f.loc, "force module '" + f.kind + "' needs setting '" + spec.name + "'");
+  if (m->target != TargetKind::none && f.target.empty())
+    diags_.error("L04", f.loc, "force module '" + f.kind + "' needs a target " + plugin::to_string(m->target));
+  doc_.model.forces.push_back(std::move(f));
+}
+
+void Resolver::integrator_block(int file, const ast::Block& b, const Scope& scope) {
+  static const std::vector<std::string> methods = {"euler", "semi_implicit_euler", "rk4", "adams_bashforth",
+                                                   "hht_alpha", "cvode", "arkode"};
+  Integrator& integ = doc_.model.integrator;
+  integ.loc = loc(file, b.kind);
+  if (b.names.size() != 1) {
+    diags_.error("L01", integ.loc, "an integrator is declared as 'integrator <method> { step = ... }'");
+    return;
+  }
+  integ.method = b.names[0].name;
+  if (std::find(methods.begin(), methods.end(), integ.method) == methods.end()) {
+    const std::string near = nearest_name(integ.method, methods);
+    diags_.error("L02", loc(file, b.names[0]), "unknown integrator '" + integ.method + "'",
+                 near.empty() ? "" : "did you mean '" + near + "'?");
+  }
+  properties(this, diags_, file, b, {"step", "rtol", "atol"}, "integrator", [&](const std::string& key, const ast::Property& p) {
+    const Value v = eval(file, p.value, scope);
+    if (v.kind == Value::Kind::invalid) return;
+    if (key == "step") {
+      if (expect_dim(v, d::time, "step")) {
+        if (v.si <= 0) diags_.error("L07", v.loc, "the step must be > 0");
+        integ.step = v.si;
+      }
+    } else if (expect_dim(v, d::none, key)) {
+      (key == "rtol" ? integ.rtol : integ.atol) = v.si;
+    }
+  });
+}
+
+void Resolver::init_block(int file, const ast::Block& b, const Scope& scope) {
+  for (const auto& item : b.items) {
+    const auto* p = boost::get<ast::Property>(&item);
+    if (!p) {
+      diags_.error("L01", b.items.empty() ? loc(file, b.kind) : loc(file, b.kind), "init holds 'name.state = value' lines only");
+      continue;
+    }
+    const std::string path = symbol_path(p->key);
+    const SourceLoc at = loc(file, p->key);
+    std::string entity, rest;
+    if (!split_entity(qualify(p->key.head, scope) + path.substr(p->key.head.size()), entity, rest)) {
+      const std::string near = nearest_name(p->key.head, entity_names());
+      diags_.error("L02", at, "undefined name '" + p->key.head + "'", near.empty() ? "" : "did you mean '" + near + "'?");
+      continue;
+    }
+    const Value v = eval(file, p->value, scope);
+    if (v.kind == Value::Kind::invalid) continue;
+    const Entity& e = entities_.at(entity);
+    if (e.kind == EntityKind::joint) {
+      const Joint* j = doc_.model.joint(entity);
+      const Dimension coord = j ? j->coordinate_dimension() : d::angle;
+      auto state = std::find_if(doc_.model.init.joints.begin(), doc_.model.init.joints.end(),
+                                [&](const JointState& s) { return s.joint == entity; });
+      if (state == doc_.model.init.joints.end()) {
+        doc_.model.init.joints.push_back({entity, {}, {}, at});
+        state = doc_.model.init.joints.end() - 1;
+      }
+      if (rest == "angle" || rest == "position") {
+        if (expect_dim(v, coord, entity + "." + rest)) state->position = v.si;
+      } else if (rest == "rate") {
+        if (expect_dim(v, coord / d::time, entity + ".rate")) state->velocity = v.si;
+      } else {
+        diags_.error("L02", at, "unknown initial state '" + rest + "' of joint '" + entity + "'",
+                     "use " + entity + (coord == d::angle ? ".angle" : ".position") + " or " + entity + ".rate");
+      }
+    } else if (e.kind == EntityKind::wire) {
+      if (rest != "length") {
+        diags_.error("L02", at, "unknown initial state '" + rest + "' of wire '" + entity + "'", "use " + entity + ".length");
+        continue;
+      }
+      if (expect_dim(v, d::length, entity + ".length")) {
+        if (v.si <= 0) diags_.error("L07", v.loc, "wire length must be > 0 (got " + fmt_num(v.si) + " m)");
+        doc_.model.init.wires.push_back({entity, v.si, at});
+      }
+    } else if (e.kind == EntityKind::body) {
+      auto pose = std::find_if(doc_.model.init.bodies.begin(), doc_.model.init.bodies.end(),
+                               [&](const BodyPose& s) { return s.body == entity; });
+      if (pose == doc_.model.init.bodies.end()) {
+        doc_.model.init.bodies.push_back({entity, {}, {0, 0, 0}, at});
+        pose = doc_.model.init.bodies.end() - 1;
+      }
+      if (rest == "position") {
+        if (expect_vector(v, 3, d::length, entity + ".position")) pose->pose.position = {v.items[0], v.items[1], v.items[2]};
+      } else if (rest == "rpy") {
+        if (expect_vector(v, 3, d::angle, entity + ".rpy")) pose->pose.rpy = {v.items[0], v.items[1], v.items[2]};
+      } else if (rest == "velocity") {
+        if (expect_vector(v, 3, d::velocity, entity + ".velocity")) pose->velocity = {v.items[0], v.items[1], v.items[2]};
+      } else {
+        diags_.error("L02", at, "unknown initial state '" + rest + "' of body '" + entity + "'", "use position, rpy or velocity");
+      }
+    } else {
+      diags_.error("L02", at, "'" + entity + "' has no initial state");
+    }
+  }
+}
+
+void Resolver::instance(int file, const ast::InstanceDecl& inst) {
+  const auto it = templates_.find(inst.template_name.name);
+  if (it == templates_.end()) {
+    std::vector<std::string> names;
+    for (const auto& t : templates_) names.push_back(t.first);
+    const std::string near = nearest_name(inst.template_name.name, names);
+    diags_.error("L02", loc(file, inst.template_name), "undefined template '" + inst.template_name.name + "'",
+                 near.empty() ? "" : "did you mean '" + near + "'?");
+    return;
+  }
+  const int tfile = it->second.first;
+  const ast::TemplateDecl& t = *it->second.second;
+  Scope scope;
+  scope.prefix = inst.name.name + ".";
+  // Defaults first, then the instance's arguments, each checked against the default's dimension.
+  for (const auto& p : t.params) {
+    Value v = eval(tfile, p.value, Scope{});
+    if (v.kind != Value::Kind::invalid) scope.params[p.key.head] = v;
+  }
+  for (const auto& a : inst.args) {
+    const auto def = scope.params.find(a.key.head);
+    if (def == scope.params.end()) {
+      std::vector<std::string> names;
+      for (const auto& p : scope.params) names.push_back(p.first);
+      const std::string near = nearest_name(a.key.head, names);
+      diags_.error("L02", loc(file, a.key), "template '" + t.name.name + "' has no parameter '" + a.key.head + "'",
+                   near.empty() ? "" : "did you mean '" + near + "'?");
+      continue;
+    }
+    Value v = eval(file, a.value, Scope{});
+    if (v.kind == Value::Kind::invalid) continue;
+    if (def->second.kind == Value::Kind::quantity && !expect_dim(v, def->second.dim, "parameter '" + a.key.head + "'"))
+      continue;
+    def->second = v;
+  }
+  std::function<void(const ast::Block&)> collect = [&](const ast::Block& b) {
+    if (b.kind.name == "force" && b.names.size() == 2) scope.locals.insert(b.names[1].name);
+    else if (b.names.size() == 1 && b.kind.name != "integrator") scope.locals.insert(b.names[0].name);
+    for (const auto& item : b.items)
+      if (const auto* nb = boost::get<x3::forward_ast<ast::Block>>(&item)) collect(nb->get());
+  };
+  for (const auto& b : t.body) collect(b);
+  if (!declare(inst.name.name, EntityKind::multibody, loc(file, inst.name))) return;
+  for (const auto& b : t.body) model_block(tfile, b, scope, nullptr);
+}
+
+std::optional<Trigger> Resolver::trigger(int file, const ast::TriggerOperand& t) {
+  struct Visitor {
+    Resolver& r;
+    int file;
+    std::optional<Trigger> operator()(const ast::TimeAtom& a) const {
+      Trigger tr;
+      tr.kind = Trigger::Kind::time;
+      tr.loc = {file, a.offset};
+      const Value v = r.eval(file, a.time, Scope{});
+      if (v.kind == Value::Kind::invalid || !r.expect_dim(v, d::time, "'at'")) return std::nullopt;
+      tr.time = v.si;
+      return tr;
+    }
+    std::optional<Trigger> operator()(const ast::Ident& id) const {
+      Trigger tr;
+      tr.ref = id.name;
+      tr.loc = {file, id.offset};
+      tr.kind = Trigger::Kind::action;  // actions and guards are told apart later
+      return tr;
+    }
+    std::optional<Trigger> operator()(const x3::forward_ast<ast::TriggerExpr>& e) const { return r.trigger(file, e.get()); }
+  };
+  return boost::apply_visitor(Visitor{*this, file}, t);
+}
+
+std::optional<Trigger> Resolver::trigger(int file, const ast::TriggerExpr& t) {
+  auto first = trigger(file, t.first);
+  if (t.rest.empty()) return first;
+  Trigger group;
+  group.kind = t.rest.front().op == '&' ? Trigger::Kind::all : Trigger::Kind::any;
+  group.loc = loc(file, t);
+  bool ok = static_cast<bool>(first);
+  if (first) group.args.push_back(std::move(*first));
+  for (const auto& op : t.rest) {
+    auto x = trigger(file, op.operand);
+    if (!x) ok = false;
+    else group.args.push_back(std::move(*x));
+  }
+  if (!ok) return std::nullopt;
+  return group;
+}
+
+void Resolver::action(int file, const ast::ActionDecl& a) {
+  Action act;
+  act.id = a.id.name;
+  act.title = a.title ? *a.title : std::string();
+  act.loc = loc(file, a.id);
+  bool has_start = false, has_do = false, has_until = false, has_interval = false;
+  bool ok = true;
+  for (const auto& c : a.clauses) {
+    if (const auto* sc = boost::get<ast::StartClause>(&c)) {
+      if (has_start) diags_.error("L04", loc(file, *sc), "action '" + act.id + "' has a second start clause");
+      has_start = true;
+      if (auto tr = trigger(file, sc->trigger)) act.trigger = std::move(*tr);
+      else ok = false;
+    } else if (const auto* e = boost::get<ast::ExprClause>(&c)) {
+      if (e->keyword == "interval") {
+        if (has_interval) diags_.error("L04", loc(file, *e), "action '" + act.id + "' has a second interval");
+        has_interval = true;
+        const Value v = eval(file, e->value, Scope{});
+        if (v.kind != Value::Kind::invalid && expect_dim(v, d::time, "interval")) {
+          if (v.si < 0) diags_.error("L07", v.loc, "the interval must be >= 0");
+          act.interval = v.si;
+        }
+      } else {
+        if (has_until) diags_.error("L04", loc(file, *e), "action '" + act.id + "' has a second until clause");
+        has_until = true;
+        // Checked after the do clause, once the target is known (see below).
+      }
+    } else if (const auto* dc = boost::get<ast::DoClause>(&c)) {
+      if (has_do) diags_.error("L04", loc(file, *dc), "action '" + act.id + "' has a second do clause");
+      has_do = true;
+      act.actor_kind = dc->kind.name;
+      const plugin::ActorManifest* m = manifests_.actor(act.actor_kind);
+      if (!m) {
+        const std::string near = nearest_name(act.actor_kind, manifests_.actor_names());
+        diags_.error("L02", loc(file, dc->kind), "unknown actor kind '" + act.actor_kind + "'",
+                     near.empty() ? "" : "did you mean '" + near + "'?");
+        ok = false;
+        continue;
+      }
+      act.target_kind = m->target;
+      Dimension coord = d::none;
+      if (m->target != TargetKind::none) {
+        if (!dc->target) {
+          diags_.error("L04", loc(file, dc->kind), "a " + act.actor_kind + " actor needs a target " + plugin::to_string(m->target));
+          ok = false;
+          continue;
+        }
+        act.target = symbol_path(*dc->target);
+        act.target_loc = loc(file, *dc->target);
+        const auto ent = entities_.find(act.target);
+        if (ent == entities_.end()) {
+          const std::string near = nearest_name(act.target, entity_names());
+          diags_.error("L02", act.target_loc, "undefined name '" + act.target + "'",
+                       near.empty() ? "" : "did you mean '" + near + "'?");
+          ok = false;
+          continue;
+        }
+        const TargetKind have = ent->second.kind == EntityKind::joint ? TargetKind::joint
+                                : ent->second.kind == EntityKind::wire ? TargetKind::wire
+                                : ent->second.kind == EntityKind::body ? TargetKind::body
+                                                                       : TargetKind::none;
+        if (have != m->target) {
+          static const char* const kind_names[] = {"body", "joint", "wire", "multibody", "force module"};
+          diags_.error("L15", act.target_loc,
+                       "a " + act.actor_kind + " actor acts on a " + plugin::to_string(m->target) + ", but '" + act.target +
+                           "' is a " + kind_names[static_cast<int>(ent->second.kind)]);
+          ok = false;
+          continue;
+        }
+        if (have == TargetKind::joint) coord = doc_.model.joint(act.target)->coordinate_dimension();
+        if (have == TargetKind::wire) coord = d::length;
+      } else if (dc->target) {
+        diags_.error("L15", loc(file, *dc->target), "a " + act.actor_kind + " actor takes no target");
+      }
+      std::set<std::string> given;
+      std::vector<std::string> known;
+      for (const auto& s : m->settings) known.push_back(s.name);
+      for (const auto& p : dc->settings) {
+        const auto spec = std::find_if(m->settings.begin(), m->settings.end(),
+                                       [&](const plugin::SettingSpec& s) { return s.name == p.key.head; });
+        if (spec == m->settings.end() || !p.key.tail.empty()) {
+          const std::string near = nearest_name(p.key.head, known);
+          diags_.error("L02", loc(file, p.key), "unknown setting '" + p.key.head + "' of the " + act.actor_kind + " actor",
+                       near.empty() ? "" : "did you mean '" + near + "'?");
+          ok = false;
+          continue;
+        }
+        given.insert(spec->name);
+        Setting s;
+        if (setting(file, p, *spec, coord, Scope{}, s)) act.settings.push_back(std::move(s));
+        else ok = false;
+      }
+      for (const auto& spec : m->settings)
+        if (spec.required && !given.count(spec.name)) {
+          diags_.error("L04", loc(file, dc->kind), "the " + act.actor_kind + " actor needs setting '" + spec.name + "'");
+          ok = false;
+        } else if (!given.count(spec.name) && spec.default_value) {
+          Setting s;
+          s.name = spec.name;
+          s.value = *spec.default_value;
+          s.dim = spec.per_coordinate ? spec.dimension * coord : spec.dimension;
+          act.settings.push_back(s);
+        }
+    }
+  }
+  for (const auto& c : a.clauses)
+    if (const auto* e = boost::get<ast::ExprClause>(&c); e && e->keyword == "until") {
+      auto u = cond(file, e->value, Scope{});
+      if (u && !u->is_boolean()) {
+        diags_.error("L08", u->loc, "the end condition must be a condition, e.g. 'J1.angle reaches 75 deg'");
+        u.reset();
+      }
+      if (u) act.until = std::move(u);
+      else ok = false;
+      break;
+    }
+  if (!has_start) diags_.error("L04", act.loc, "action '" + act.id + "' has no start trigger", "add e.g. 'start at 0 s'");
+  if (!has_do) diags_.error("L04", act.loc, "action '" + act.id + "' has no do clause", "add e.g. 'do normal'");
+  if (!has_until) diags_.error("L04", act.loc, "action '" + act.id + "' has no end condition", "add e.g. 'until elapsed 1 min'");
+  (void)ok;
+  if (!has_start) act.trigger.kind = Trigger::Kind::any;  // an empty `any` never fires
+  doc_.scenario.actions.push_back(std::move(act));
+}
+
+void Resolver::guard(int file, const ast::GuardDecl& g) {
+  Guard gd;
+  gd.id = g.id.name;
+  gd.loc = loc(file, g.id);
+  if (auto c = cond(file, g.condition, Scope{})) {
+    if (!c->is_boolean()) diags_.error("L08", c->loc, "a guard needs a condition");
+    gd.condition = std::move(*c);
+  }
+  if (g.hold) {
+    const Value v = eval(file, *g.hold, Scope{});
+    if (v.kind != Value::Kind::invalid && expect_dim(v, d::time, "hold")) gd.hold = v.si;
+  }
+  for (const auto& i : g.interrupts) {
+    gd.interrupts.push_back(i.name);
+    gd.interrupt_locs.push_back(loc(file, i));
+  }
+  doc_.scenario.guards.push_back(std::move(gd));
+}
+
+// ---- the passes ---------------------------------------------------------------------------
+
+void Resolver::resolve() {
+  // Pass 1: units, parameters, templates (in load order: imports before importers).
+  for (const auto& u : units_files_)
+    for (const auto& st : u.ast.statements)
+      if (const auto* nv = boost::get<ast::NamedValue>(&st); nv && nv->keyword == "unit") declare_unit(u.file, *nv);
+  for (const auto& u : units_files_)
+    for (const auto& st : u.ast.statements) {
+      if (const auto* nv = boost::get<ast::NamedValue>(&st); nv && nv->keyword == "param") declare_param(u.file, *nv);
+      if (const auto* t = boost::get<ast::TemplateDecl>(&st)) {
+        const auto [it, fresh] = templates_.emplace(t->name.name, std::make_pair(u.file, t));
+        if (!fresh)
+          diags_.error("L03", loc(u.file, t->name), "duplicate template '" + t->name.name + "' (first defined at " +
+                                                        where(loc(it->second.first, it->second.second->name)) + ")");
+      }
+    }
+  apply_overrides();
+  // Pass 2: the model. Joints are read after bodies only for their references, so one pass.
+  std::vector<std::pair<int, const ast::Block*>> inits;
+  for (const auto& u : units_files_)
+    for (const auto& st : u.ast.statements) {
+      if (const auto* b = boost::get<ast::Block>(&st)) {
+        if (b->kind.name == "init") inits.emplace_back(u.file, b);
+        else model_block(u.file, *b, Scope{}, nullptr);
+      } else if (const auto* p = boost::get<ast::Property>(&st)) {
+        if (p->key.head == "gravity" && p->key.tail.empty()) {
+          if (auto g = vec3(u.file, p->value, Scope{}, d::acceleration, "gravity")) doc_.model.gravity = *g;
+        } else {
+          const std::string near = nearest_name(p->key.head, {"gravity"});
+          diags_.error("L02", loc(u.file, p->key), "unknown setting '" + symbol_path(p->key) + "'",
+                       near.empty() ? "" : "did you mean '" + near + "'?");
+        }
+      } else if (const auto* inst = boost::get<ast::InstanceDecl>(&st)) {
+        instance(u.file, *inst);
+      }
+    }
+  // References inside the model, now that every name is known.
+  auto check_body = [&](const std::string& name, SourceLoc at, const std::string& what) {
+    if (name.empty()) return;
+    const auto it = entities_.find(name);
+    if (it == entities_.end() || it->second.kind != EntityKind::body) {
+      std::vector<std::string> bodies;
+      for (const auto& b : doc_.model.bodies) bodies.push_back(b.name);
+      const std::string near = nearest_name(name, bodies);
+      diags_.error("L02", at, "undefined body '" + name + "' (" + what + ")", near.empty() ? "" : "did you mean '" + near + "'?");
+    }
+  };
+  for (const auto& j : doc_.model.joints) {
+    check_body(j.parent, j.loc, "parent of joint '" + j.name + "'");
+    check_body(j.child, j.loc, "child of joint '" + j.name + "'");
+    if (j.child.empty() || (j.parent.empty() && j.kind != JointKind::free))
+      diags_.error("L04", j.loc, "joint '" + j.name + "' needs a parent and a child body");
+  }
+  for (const auto& w : doc_.model.wires) {
+    for (const auto& [b, p] : {std::pair{w.from_body, w.from_point}, std::pair{w.to_body, w.to_point}}) {
+      if (b.empty()) {
+        diags_.error("L04", w.loc, "wire '" + w.name + "' needs 'from' and 'to' points");
+        break;
+      }
+      const Body* body = doc_.model.body(b);
+      if (!body) {
+        check_body(b, w.loc, "end of wire '" + w.name + "'");
+        continue;
+      }
+      if (std::none_of(body->points.begin(), body->points.end(), [&](const Point& q) { return q.name == p; })) {
+        std::vector<std::string> pts;
+        for (const auto& q : body->points) pts.push_back(q.name);
+        const std::string near = nearest_name(p, pts);
+        diags_.error("L02", w.loc, "undefined point '" + b + "." + p + "'", near.empty() ? "" : "did you mean '" + b + "." + near + "'?");
+      }
+    }
+  }
+  for (const auto& f : doc_.model.forces)
+    if (!f.target.empty() && !entities_.count(f.target)) {
+      const std::string near = nearest_name(f.target, entity_names());
+      diags_.error("L02", f.loc, "undefined target '" + f.target + "' of force module '" + f.name + "'",
+                   near.empty() ? "" : "did you mean '" + near + "'?");
+    }
+  for (const auto& [file, b] : inits) init_block(file, *b, Scope{});
+  for (auto& w : doc_.model.wires) {
+    for (const auto& s : doc_.model.init.wires)
+      if (s.wire == w.name) w.length0 = s.length;
+    if (w.length0 <= 0 && w.length0 == 0)
+      diags_.error("L04", w.loc, "wire '" + w.name + "' needs a length (length = ... m or init " + w.name + ".length)");
+  }
+  // Pass 3: the scenario; names of actions and guards first (triggers refer forward).
+  for (const auto& u : units_files_)
+    for (const auto& st : u.ast.statements) {
+      const ast::Ident* id = nullptr;
+      if (const auto* a = boost::get<ast::ActionDecl>(&st)) id = &a->id;
+      if (const auto* g = boost::get<ast::GuardDecl>(&st)) id = &g->id;
+      if (!id) continue;
+      const auto [it, fresh] = scenario_names_.emplace(id->name, loc(u.file, *id));
+      if (!fresh)
+        diags_.error("L03", loc(u.file, *id), "duplicate name '" + id->name + "' (first defined at " + where(it->second) + ")");
+    }
+  std::set<std::string> seen;
+  for (const auto& u : units_files_)
+    for (const auto& st : u.ast.statements) {
+      if (const auto* a = boost::get<ast::ActionDecl>(&st)) {
+        if (seen.insert(a->id.name).second) action(u.file, *a);
+      } else if (const auto* g = boost::get<ast::GuardDecl>(&st)) {
+        if (seen.insert(g->id.name).second) guard(u.file, *g);
+      } else if (const auto* s = boost::get<ast::StopDecl>(&st)) {
+        if (doc_.scenario.stop) {
+          diags_.error("L03", loc(u.file, *s), "a second stop condition (first at " + where(doc_.scenario.stop_loc) + ")");
+          continue;
+        }
+        if (auto c = cond(u.file, s->condition, Scope{})) {
+          if (!c->is_boolean()) diags_.error("L08", c->loc, "stop needs a condition, e.g. 'stop when all done'");
+          doc_.scenario.stop = std::move(*c);
+          doc_.scenario.stop_loc = loc(u.file, *s);
+        }
+      }
+    }
+  // Trigger references: action or guard, else undefined.
+  std::vector<std::string> ids;
+  for (const auto& [k, v] : scenario_names_) ids.push_back(k);
+  std::function<void(Trigger&, const std::string&)> fix = [&](Trigger& t, const std::string& self) {
+    if (t.kind == Trigger::Kind::action) {
+      if (doc_.scenario.guard(t.ref)) {
+        t.kind = Trigger::Kind::guard;
+      } else if (!doc_.scenario.action(t.ref)) {
+        const std::string near = nearest_name(t.ref, ids);
+        diags_.error("L02", t.loc, "undefined action or guard '" + t.ref + "' in the trigger of '" + self + "'",
+                     near.empty() ? "" : "did you mean '" + near + "'?");
+      }
+    }
+    for (auto& a : t.args) fix(a, self);
+  };
+  for (auto& a : doc_.scenario.actions) fix(a.trigger, a.id);
+  for (const auto& g : doc_.scenario.guards)
+    for (std::size_t i = 0; i < g.interrupts.size(); ++i)
+      if (!doc_.scenario.action(g.interrupts[i])) {
+        std::vector<std::string> acts;
+        for (const auto& a : doc_.scenario.actions) acts.push_back(a.id);
+        const std::string near = nearest_name(g.interrupts[i], acts);
+        diags_.error("L02", g.interrupt_locs[i], "undefined action '" + g.interrupts[i] + "' in the interrupts of guard '" + g.id + "'",
+                     near.empty() ? "" : "did you mean '" + near + "'?");
+      }
+}
+
+}  // namespace
+
+std::string default_stdlib_dir() {
+  if (const char* env = std::getenv("SCN_STDLIB")) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const fs::path& cand : {exe.parent_path() / ".." / "stdlib", exe.parent_path() / ".." / ".." / ".." / "stdlib",
+                                 exe.parent_path() / ".." / "share" / "scn" / "stdlib"})
+      if (fs::is_directory(cand, ec)) return cand.lexically_normal().string();
+  }
+#ifdef SCN_DEFAULT_STDLIB_DIR
+  if (fs::is_directory(SCN_DEFAULT_STDLIB_DIR, ec)) return SCN_DEFAULT_STDLIB_DIR;
+#endif
+  return "stdlib";
+}
+
+LoadResult load_text(const std::string& path, std::string text, const LoadOptions& options) {
+  LoadResult out;
+  static const ManifestRegistry builtin = builtin_manifests();
+  const ManifestRegistry& manifests = options.manifests ? *options.manifests : builtin;
+  Resolver r(out, manifests, options);
+  r.load_root(path, std::move(text));
+  r.resolve();
+  if (options.run_checks) run_checks(out.doc, manifests, out.diagnostics);
+  out.diagnostics.sort();
+  return out;
+}
+
+LoadResult load_file(const std::string& path, const LoadOptions& options) {
+  std::string text;
+  if (!read_text(path, text)) {
+    LoadResult out;
+    out.unreadable = true;
+    out.diagnostics.error("L00", {}, "cannot read file '" + path + "'");
+    return out;
+  }
+  return load_text(path, std::move(text), options);
+}
+
+}  // namespace scn::dsl

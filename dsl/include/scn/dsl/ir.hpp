@@ -204,6 +204,7 @@ struct Action {
   std::vector<Setting> settings;
   std::optional<Expr> until;   // end condition
   SourceLoc loc;
+  SourceLoc target_loc;
   const Setting* setting(const std::string& name) const;
 };
 
@@ -212,6 +213,7 @@ struct Guard {
   Expr condition;
   double hold = 0;             // the condition must hold this long [s]
   std::vector<std::string> interrupts;  // action ids
+  std::vector<SourceLoc> interrupt_locs;
   SourceLoc loc;
 };
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scn/dsl/ir.hpp"
+#include "scn/dsl/manifests.hpp"
 
 namespace scn::dsl {
 
@@ -30,6 +31,7 @@ struct PlannedAction {
   std::string binding_predecessor;       // the predecessor that fixes the start (critical path)
   std::string note;                      // why something is unknown or unreachable
   bool unreachable = false;
+  SourceLoc until_loc;                   // the condition the note is about
 };
 
 struct Plan {
