@@ -28,6 +28,13 @@ std::string show_value(double si, Dimension dim) {
   return ss.str();
 }
 
+std::string seconds(double t) {
+  std::ostringstream ss;
+  ss.precision(6);
+  ss << t << " s";
+  return ss.str();
+}
+
 void collect_refs(const Trigger& t, std::vector<std::string>& out) {
   if (t.kind == Trigger::Kind::action) out.push_back(t.ref);
   for (const auto& a : t.args) collect_refs(a, out);
@@ -140,8 +147,13 @@ void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnost
     std::vector<std::string> refs;
     collect_refs(acts[i].trigger, refs);
     std::string dead;
-    for (const auto& r : refs)
-      if (const auto it = index.find(r); it != index.end() && !plan.actions[it->second].can_start) dead = r;
+    bool undefined = false;  // already reported as L02
+    for (const auto& r : refs) {
+      const auto it = index.find(r);
+      if (it == index.end() && !doc.scenario.guard(r)) undefined = true;
+      if (it != index.end() && !plan.actions[it->second].can_start) dead = r;
+    }
+    if (undefined) continue;
     out.error("L16", acts[i].trigger.loc,
               "action '" + acts[i].id + "' can never start" + (dead.empty() ? std::string() : ": it waits for '" + dead + "', which never starts"));
   }
@@ -197,8 +209,8 @@ void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnost
         const double a_end = a.end.value_or(INFINITY);
         if (*b.start >= a_end - 1e-9) break;
         out.error("L09", acts[list[m]].target_loc.valid() ? acts[list[m]].target_loc : acts[list[m]].loc,
-                  "'" + b.id + "' and '" + a.id + "' drive " + target + " at the same time (from " + std::to_string(*b.start) +
-                      " s" + (a.end ? " until " + std::to_string(a_end) + " s" : std::string()) + ")",
+                  "'" + b.id + "' and '" + a.id + "' drive " + target + " at the same time (from " + seconds(*b.start) +
+                      (a.end ? " until " + seconds(a_end) : std::string()) + ")",
                   "order them with 'start after " + a.id + "'");
       }
   }

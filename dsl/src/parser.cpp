@@ -65,12 +65,17 @@ const auto uexp = x3::lit('^') >> -x3::lit('-') >> +x3::digit;
 const auto usep = x3::lit('/') | x3::lit('.') | x3::lit("\xC2\xB7");  // / . ·
 // A unit directly follows its number on the same line; `x = 1e-6 atol = 1` must not read
 // `atol` as a unit, hence the look-ahead for `=` (but `==` is a comparison).
+// Rules with semantic actions hand `unused` to on_success, so these set the offset themselves.
 auto set_name = [](auto& ctx) {
   const auto& r = x3::_attr(ctx);
   x3::_val(ctx).name.assign(r.begin(), r.end());
+  x3::_val(ctx).offset = static_cast<std::size_t>(r.begin() - x3::get<BaseTag>(ctx));
 };
 auto set_text = [](auto& ctx) { x3::_val(ctx).text = x3::_attr(ctx); };
-auto set_all_done = [](auto& ctx) { x3::_val(ctx).head = "all done"; };
+auto set_all_done = [](auto& ctx) {
+  x3::_val(ctx).head = "all done";
+  x3::_val(ctx).offset = static_cast<std::size_t>(x3::_where(ctx).begin() - x3::get<BaseTag>(ctx));
+};
 
 // ---- rules -----------------------------------------------------------------------------
 #define SCN_RULE(name, type, label) \
@@ -278,7 +283,7 @@ ast::File parse_file(std::string_view text, int file_index, Diagnostics& diags) 
       message = "expected a statement (import, param, unit, template, instance, action, guard, "
                 "stop or a model block), found " + token_at(it, end);
     } catch (const x3::expectation_failure<const char*>& e) {
-      fail_at = e.where();
+      fail_at = skip_blank(e.where(), end);
       message = "expected " + e.which() + ", found " + token_at(fail_at, end);
     }
     diags.error("L01", SourceLoc{file_index, static_cast<std::size_t>(fail_at - base)}, message);

@@ -207,8 +207,8 @@ void Resolver::load(const std::string& path, std::string text, SourceLoc importe
           if (e.path().extension() == ".scn") known.push_back("std." + e.path().stem().string());
       std::sort(known.begin(), known.end());
       const std::string near = nearest_name(imp->module, known);
-      diags_.error("L02", loc(file, *imp), "cannot find import " + shown + " (looked for " + target + ")",
-                   near.empty() ? std::string() : "did you mean '" + near + "'?");
+      diags_.error("L02", loc(file, *imp), "cannot find import " + shown,
+                   near.empty() ? "looked for " + target : "did you mean '" + near + "'?");
       continue;
     }
     load(target, std::move(imported), loc(file, *imp));
@@ -276,6 +276,15 @@ std::string fmt_num(double v) {
 }
 
 bool Resolver::expect_dim(const Value& v, Dimension want, const std::string& what) {
+  if (v.kind == Value::Kind::symbol) {
+    // A name where a quantity belongs: most likely a misspelled parameter.
+    std::vector<std::string> names;
+    for (const auto& p : param_index_) names.push_back(p.first);
+    const std::string near = nearest_name(v.text, names);
+    diags_.error("L02", v.loc, "undefined parameter '" + v.text + "' (" + what + " needs " + describe(want) + ")",
+                 near.empty() ? std::string() : "did you mean '" + near + "'?");
+    return false;
+  }
   if (v.kind != Value::Kind::quantity) {
     diags_.error("L08", v.loc, what + " needs a quantity of " + describe(want));
     return false;
@@ -452,9 +461,10 @@ Value Resolver::eval(int file, const ast::Operand& o, const Scope& scope) {
           r.diags_.error("L08", x.loc, "vector items must be numbers");
           return Value{};
         }
-        if (unit) {
+        // The trailing unit applies to the bare items: [0, 0, height] m.
+        if (unit && x.bare) {
           x.si *= unit->si;
-          x.dim = x.dim * unit->dim;
+          x.dim = unit->dim;
           x.bare = false;
         }
         if (first) {
@@ -1465,6 +1475,7 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
         diags_.error("L15", loc(file, *dc->target), "a " + act.actor_kind + " actor takes no target");
       }
       std::set<std::string> given;
+      bool unknown_setting = false;
       std::vector<std::string> known;
       for (const auto& s : m->settings) known.push_back(s.name);
       for (const auto& p : dc->settings) {
@@ -1475,6 +1486,7 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
           diags_.error("L02", loc(file, p.key), "unknown setting '" + p.key.head + "' of the " + act.actor_kind + " actor",
                        near.empty() ? "" : "did you mean '" + near + "'?");
           ok = false;
+          unknown_setting = true;
           continue;
         }
         given.insert(spec->name);
@@ -1483,7 +1495,7 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
         else ok = false;
       }
       for (const auto& spec : m->settings)
-        if (spec.required && !given.count(spec.name)) {
+        if (spec.required && !given.count(spec.name) && !unknown_setting) {
           diags_.error("L04", loc(file, dc->kind), "the " + act.actor_kind + " actor needs setting '" + spec.name + "'");
           ok = false;
         } else if (!given.count(spec.name) && spec.default_value) {
