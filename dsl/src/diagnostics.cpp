@@ -136,10 +136,11 @@ std::string format_json(const SourceSet& sources, const std::vector<Diagnostic>&
 }
 
 std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates) {
-  // Levenshtein distance, case-insensitive; accept up to a third of the word length.
-  auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  // Levenshtein distance where a case change counts as an edit (MN and mn are different
+  // units); accept up to about a third of the word length.
   std::string best;
   std::size_t best_d = std::max<std::size_t>(1, (word.size() + 2) / 3) + 1;
+  std::size_t best_score = 2 * best_d;
   for (const auto& cand : candidates) {
     if (cand == word) continue;
     std::vector<std::size_t> prev(cand.size() + 1), cur(cand.size() + 1);
@@ -147,13 +148,22 @@ std::string nearest_name(const std::string& word, const std::vector<std::string>
     for (std::size_t i = 1; i <= word.size(); ++i) {
       cur[0] = i;
       for (std::size_t j = 1; j <= cand.size(); ++j) {
-        const std::size_t sub = prev[j - 1] + (lower(word[i - 1]) == lower(cand[j - 1]) ? 0 : 1);
+        const std::size_t sub = prev[j - 1] + (word[i - 1] == cand[j - 1] ? 0 : 1);
         cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
       }
       std::swap(prev, cur);
     }
-    if (prev[cand.size()] < best_d) {
-      best_d = prev[cand.size()];
+    // On a tie prefer a candidate that only adds letters (a dropped letter is the usual typo).
+    std::size_t k = 0;
+    for (std::size_t j = 0; j < cand.size() && k < word.size(); ++j)
+      if (cand[j] == word[k]) ++k;
+    const std::size_t score = 2 * prev[cand.size()] - (k == word.size() ? 1 : 0);
+    if (score < 2 * best_d) {
+      best_d = (score + 1) / 2;
+      best_score = score;
+      best = cand;
+    } else if (score < best_score) {
+      best_score = score;
       best = cand;
     }
   }

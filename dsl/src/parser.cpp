@@ -202,7 +202,7 @@ const auto trigger_or_tail_def = x3::char_('|') > trigger_and;
 const auto trigger_def = trigger_and >> *trigger_or_tail;
 const auto start_clause_def = kws("start") > trigger;
 const auto expr_clause_def = (kws("interval") > arith) | (kws("until") > expr);
-const auto do_clause_def = kw("do") > ident >> -ref >> *property;
+const auto do_clause_def = kw("do") > ident >> -ref >> *(property >> -x3::lit(','));
 const auto clause_def = start_clause | expr_clause | do_clause;
 const auto action_close_def = x3::lit('}');
 const auto action_decl_def = kw("action") > ident > -string_text > '{' > *clause > action_close;
@@ -250,8 +250,10 @@ bool starts_statement(const char* p, const char* end) {
   return false;
 }
 
-// Next line that starts (in column 1) with a statement keyword.
-const char* recover(const char* p, const char* end) {
+// Next line that starts (in column 1) with a statement keyword. When the error is itself at
+// the start of such a line (`param a =` followed by `param b = 2 m`), resume right there.
+const char* recover(const char* stmt_start, const char* p, const char* base, const char* end) {
+  if (p != stmt_start && p != end && (p == base || p[-1] == '\n') && starts_statement(p, end)) return p;
   while (p != end) {
     while (p != end && *p != '\n') ++p;
     if (p == end) break;
@@ -273,6 +275,7 @@ ast::File parse_file(std::string_view text, int file_index, Diagnostics& diags) 
     it = skip_blank(it, end);
     if (it == end) break;
     ast::Statement st;
+    const char* const stmt_start = it;
     const char* fail_at = it;
     std::string message;
     try {
@@ -287,7 +290,7 @@ ast::File parse_file(std::string_view text, int file_index, Diagnostics& diags) 
       message = "expected " + e.which() + ", found " + token_at(fail_at, end);
     }
     diags.error("L01", SourceLoc{file_index, static_cast<std::size_t>(fail_at - base)}, message);
-    it = recover(fail_at, end);
+    it = recover(stmt_start, fail_at, base, end);
   }
   return file;
 }

@@ -285,7 +285,7 @@ class Planner {
         if (*p.rate == 0) {
           unreachable = true;
           why = "the rate is zero";
-          why_loc = e.loc;
+          why_loc = e.args[0].loc;
           return std::nullopt;
         }
         if (!p.value_at_start) break;
@@ -293,14 +293,14 @@ class Planner {
         if (dist == 0) {
           unreachable = true;
           why = "the target is already met when the action starts (" + what + " = " + show(target.value, obs.dim) + ")";
-          why_loc = e.loc;
+          why_loc = e.args[0].loc;
           return std::nullopt;
         }
         if ((dist > 0) != (*p.rate > 0)) {
           unreachable = true;
           why = what + " is " + show(*p.value_at_start, obs.dim) + " when " + a.id + " starts and the rate " +
                 show(*p.rate, obs.dim / plugin::dim::time) + " moves it away from " + show(target.value, obs.dim);
-          why_loc = e.loc;
+          why_loc = e.args[0].loc;
           return std::nullopt;
         }
         return dist / *p.rate;
