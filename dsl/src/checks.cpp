@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "scn/dsl/frontend.hpp"
@@ -106,6 +107,63 @@ bool has_time_bound(const Expr& e) {
 void reach_targets(const Expr& e, std::vector<const Expr*>& out) {
   if (e.op == Expr::Op::reaches) out.push_back(&e);
   for (const auto& a : e.args) reach_targets(a, out);
+}
+
+// Value of an expression in the initial state (t = 0, nothing elapsed); nullopt when it
+// depends on state the plan does not know (tensions, body positions).
+std::optional<double> initial_value(const Document& doc, const Expr& e) {
+  auto arg = [&](std::size_t i) { return initial_value(doc, e.args[i]); };
+  switch (e.op) {
+    case Expr::Op::constant: return e.value;
+    case Expr::Op::time: return 0.0;
+    case Expr::Op::elapsed: return e.value <= 0 ? 1.0 : 0.0;
+    case Expr::Op::all_done: return doc.scenario.actions.empty() ? 1.0 : 0.0;
+    case Expr::Op::observable:
+      if (const Joint* j = doc.model.joint(e.target); j && (e.observable == "angle" || e.observable == "position")) {
+        for (const auto& s : doc.model.init.joints)
+          if (s.joint == j->name && s.position) return *s.position;
+        return 0.0;
+      }
+      if (const Wire* w = doc.model.wire(e.target); w && e.observable == "length") return w->length0;
+      return std::nullopt;
+    default: break;
+  }
+  if (e.op == Expr::Op::not_) {
+    const auto x = arg(0);
+    return x ? std::optional<double>(*x == 0 ? 1.0 : 0.0) : std::nullopt;
+  }
+  if (e.args.size() != 2) return std::nullopt;
+  const auto a = arg(0), b = arg(1);
+  if (e.op == Expr::Op::and_) {
+    if ((a && *a == 0) || (b && *b == 0)) return 0.0;
+    return a && b ? std::optional<double>(1.0) : std::nullopt;
+  }
+  if (e.op == Expr::Op::or_) {
+    if ((a && *a != 0) || (b && *b != 0)) return 1.0;
+    return a && b ? std::optional<double>(0.0) : std::nullopt;
+  }
+  if (!a || !b) return std::nullopt;
+  switch (e.op) {
+    case Expr::Op::add: return *a + *b;
+    case Expr::Op::sub: return *a - *b;
+    case Expr::Op::mul: return *a * *b;
+    case Expr::Op::div: return *a / *b;
+    case Expr::Op::lt: return *a < *b ? 1.0 : 0.0;
+    case Expr::Op::le: return *a <= *b ? 1.0 : 0.0;
+    case Expr::Op::gt: return *a > *b ? 1.0 : 0.0;
+    case Expr::Op::ge: return *a >= *b ? 1.0 : 0.0;
+    case Expr::Op::eq: return *a == *b ? 1.0 : 0.0;
+    case Expr::Op::ne: return *a != *b ? 1.0 : 0.0;
+    default: return std::nullopt;
+  }
+}
+
+// `==` on a continuous observable almost never holds at a sample: suggest `reaches`.
+void exact_equality(const Expr& e, Diagnostics& out) {
+  if (e.op == Expr::Op::eq && (e.args[0].op == Expr::Op::observable || e.args[1].op == Expr::Op::observable))
+    out.warning("L10", e.loc, "'==' on a continuous value is almost never exactly true",
+                "use 'reaches' for a target, or a relation such as '>='");
+  for (const auto& a : e.args) exact_equality(a, out);
 }
 
 }  // namespace
@@ -220,6 +278,23 @@ void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnost
     for (std::size_t k = 0; k < g.interrupts.size(); ++k)
       if (const auto it = index.find(g.interrupts[k]); it != index.end() && !plan.actions[it->second].can_start)
         out.warning("L12", g.interrupt_locs[k], "guard '" + g.id + "' interrupts '" + g.interrupts[k] + "', which never runs");
+
+  // L10: edge pitfalls. Guards are level-triggered (docs/language.md): one already true when
+  // armed at t = 0 fires after its hold time, which is seldom what was meant.
+  for (const auto& g : doc.scenario.guards) {
+    exact_equality(g.condition, out);
+    if (const auto v = initial_value(doc, g.condition); v && *v != 0)
+      out.warning("L10", g.condition.loc,
+                  "the condition of guard '" + g.id + "' is already true at t = 0: it fires at t = " + seconds(g.hold),
+                  "guards are level-triggered; write the condition so that it becomes true later");
+  }
+  for (const auto& a : acts)
+    if (a.until) exact_equality(*a.until, out);
+  if (doc.scenario.stop) {
+    exact_equality(*doc.scenario.stop, out);
+    if (const auto v = initial_value(doc, *doc.scenario.stop); v && *v != 0)
+      out.warning("L10", doc.scenario.stop->loc, "the stop condition is already true at t = 0: the scenario ends at once");
+  }
 
   // L11: without a stop condition every end condition needs a time bound or a planned end.
   if (!doc.scenario.stop)

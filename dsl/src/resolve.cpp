@@ -1664,11 +1664,15 @@ void Resolver::resolve() {
   // Trigger references: action or guard, else undefined.
   std::vector<std::string> ids;
   for (const auto& [k, v] : scenario_names_) ids.push_back(k);
+  // Lookup sets: the scenario's own find() is linear and there may be 10 000 actions.
+  std::set<std::string> action_ids, guard_ids;
+  for (const auto& a : doc_.scenario.actions) action_ids.insert(a.id);
+  for (const auto& g : doc_.scenario.guards) guard_ids.insert(g.id);
   std::function<void(Trigger&, const std::string&)> fix = [&](Trigger& t, const std::string& self) {
     if (t.kind == Trigger::Kind::action) {
-      if (doc_.scenario.guard(t.ref)) {
+      if (guard_ids.count(t.ref)) {
         t.kind = Trigger::Kind::guard;
-      } else if (!doc_.scenario.action(t.ref)) {
+      } else if (!action_ids.count(t.ref)) {
         const std::string near = nearest_name(t.ref, ids);
         diags_.error("L02", t.loc, "undefined action or guard '" + t.ref + "' in the trigger of '" + self + "'",
                      near.empty() ? "" : "did you mean '" + near + "'?");
@@ -1679,7 +1683,7 @@ void Resolver::resolve() {
   for (auto& a : doc_.scenario.actions) fix(a.trigger, a.id);
   for (const auto& g : doc_.scenario.guards)
     for (std::size_t i = 0; i < g.interrupts.size(); ++i)
-      if (!doc_.scenario.action(g.interrupts[i])) {
+      if (!action_ids.count(g.interrupts[i])) {
         std::vector<std::string> acts;
         for (const auto& a : doc_.scenario.actions) acts.push_back(a.id);
         const std::string near = nearest_name(g.interrupts[i], acts);
