@@ -117,7 +117,7 @@ std::optional<double> initial_value(const Document& doc, const Expr& e) {
     case Expr::Op::constant: return e.value;
     case Expr::Op::time: return 0.0;
     case Expr::Op::elapsed: return e.value <= 0 ? 1.0 : 0.0;
-    case Expr::Op::all_done: return doc.scenario.actions.empty() ? 1.0 : 0.0;
+    case Expr::Op::all_done: return doc.scenario.actions.empty() ? std::nullopt : std::optional<double>(0.0);
     case Expr::Op::observable:
       if (const Joint* j = doc.model.joint(e.target); j && (e.observable == "angle" || e.observable == "position")) {
         for (const auto& s : doc.model.init.joints)

@@ -74,7 +74,7 @@ auto set_name = [](auto& ctx) {
 auto set_text = [](auto& ctx) { x3::_val(ctx).text = x3::_attr(ctx); };
 auto set_all_done = [](auto& ctx) {
   x3::_val(ctx).head = "all done";
-  x3::_val(ctx).offset = static_cast<std::size_t>(x3::_where(ctx).begin() - x3::get<BaseTag>(ctx));
+  x3::_val(ctx).offset = static_cast<std::size_t>(x3::_attr(ctx).begin() - x3::get<BaseTag>(ctx));
 };
 
 // ---- rules -----------------------------------------------------------------------------
@@ -155,7 +155,7 @@ const auto unit_suffix_def =
 const auto number_def = number_value >> unit_suffix;
 const auto ref_def = free_name >> *('.' >> name_str);
 const auto all_done_def =
-    x3::lexeme[x3::lit("all") >> +x3::space >> x3::lit("done") >> !idchar][set_all_done];
+    x3::raw[x3::lexeme[x3::lit("all") >> +x3::space >> x3::lit("done") >> !idchar]][set_all_done];
 const auto call_def = free_name >> '(' >> -(expr % ',') > ')';
 const auto vector_def = '[' > (expr % ',') > ']' > unit_suffix;
 const auto primary_def =
