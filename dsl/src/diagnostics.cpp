@@ -143,14 +143,18 @@ std::string nearest_name(const std::string& word, const std::vector<std::string>
   std::size_t best_score = 2 * best_d;
   for (const auto& cand : candidates) {
     if (cand == word) continue;
-    std::vector<std::size_t> prev(cand.size() + 1), cur(cand.size() + 1);
+    // Optimal string alignment: a swap of two neighbours ("tpi" for "tip") is one edit.
+    std::vector<std::size_t> before(cand.size() + 1), prev(cand.size() + 1), cur(cand.size() + 1);
     for (std::size_t j = 0; j <= cand.size(); ++j) prev[j] = j;
     for (std::size_t i = 1; i <= word.size(); ++i) {
       cur[0] = i;
       for (std::size_t j = 1; j <= cand.size(); ++j) {
         const std::size_t sub = prev[j - 1] + (word[i - 1] == cand[j - 1] ? 0 : 1);
         cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+        if (i > 1 && j > 1 && word[i - 1] == cand[j - 2] && word[i - 2] == cand[j - 1])
+          cur[j] = std::min(cur[j], before[j - 2] + 1);
       }
+      before = prev;
       std::swap(prev, cur);
     }
     // On a tie prefer a candidate that only adds letters (a dropped letter is the usual typo).

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "parser.hpp"
 #include "scn/dsl/frontend.hpp"
@@ -926,9 +927,8 @@ void Resolver::model_block(int file, const ast::Block& b, const Scope& scope, Mu
 
 // Iterates the `key = value` items of a block, reporting keys not in `known`.
 template <class F>
-void properties(Resolver* self, Diagnostics& diags, int file, const ast::Block& b,
+void properties(Diagnostics& diags, int file, const ast::Block& b,
                 const std::vector<std::string>& known, const std::string& what, F&& f) {
-  (void)self;
   for (const auto& item : b.items) {
     const auto* p = boost::get<ast::Property>(&item);
     if (!p) continue;
@@ -973,7 +973,7 @@ void Resolver::body_block(int file, const ast::Block& b, const Scope& scope, con
     if (s.kind == ShapeKind::sphere) s.size = {v.args[0].si, v.args[0].si, v.args[0].si};
   };
   bool has_mass = false;
-  properties(this, diags_, file, b, {"mass", "density", "com", "inertia", "products", "shape", "display", "fixed"},
+  properties(diags_, file, b, {"mass", "density", "com", "inertia", "products", "shape", "display", "fixed"},
              "body '" + name + "'", [&](const std::string& key, const ast::Property& p) {
                const Value v = eval(file, p.value, scope);
                if (v.kind == Value::Kind::invalid) return;
@@ -1098,14 +1098,19 @@ void Resolver::joint_block(int file, const ast::Block& b, const Scope& scope, co
     out_name = v.text;
     // Bodies may be declared later in the file: checked after all blocks are read.
   };
-  properties(this, diags_, file, b,
+  properties(diags_, file, b,
              {"kind", "parent", "child", "axis", "origin", "origin_rpy", "child_origin", "child_rpy", "limits", "damping"},
              "joint '" + name + "'", [&](const std::string& key, const ast::Property& p) {
                if (key == "kind") return;
                const Value v = eval(file, p.value, scope);
                if (v.kind == Value::Kind::invalid) return;
-               if (key == "parent") body_ref(v, j.parent);
-               else if (key == "child") body_ref(v, j.child);
+               if (key == "parent") {
+                 body_ref(v, j.parent);
+                 j.parent_loc = v.loc;
+               } else if (key == "child") {
+                 body_ref(v, j.child);
+                 j.child_loc = v.loc;
+               }
                else if (key == "axis") {
                  if (expect_vector(v, 3, d::none, "axis")) {
                    const double n = std::sqrt(v.items[0] * v.items[0] + v.items[1] * v.items[1] + v.items[2] * v.items[2]);
@@ -1138,11 +1143,12 @@ void Resolver::wire_block(int file, const ast::Block& b, const Scope& scope, con
   Wire w;
   w.name = name;
   w.loc = loc(file, b.names[0]);
-  properties(this, diags_, file, b, {"from", "to", "length", "EA", "damping", "type", "parts"}, "wire '" + name + "'",
+  properties(diags_, file, b, {"from", "to", "length", "EA", "damping", "type", "parts"}, "wire '" + name + "'",
              [&](const std::string& key, const ast::Property& p) {
                const Value v = eval(file, p.value, scope);
                if (v.kind == Value::Kind::invalid) return;
                if (key == "from" || key == "to") {
+                 (key == "from" ? w.from_loc : w.to_loc) = v.loc;
                  const auto dot = v.text.rfind('.');
                  if (v.kind != Value::Kind::symbol || dot == std::string::npos) {
                    diags_.error("L08", v.loc, "a wire end is a body point: Body.point");
@@ -1195,7 +1201,7 @@ void Resolver::force_block(int file, const ast::Block& b, const Scope& scope) {
   std::vector<std::string> known{"target"};
   for (const auto& s : m->settings) known.push_back(s.name);
   std::set<std::string> given;
-  properties(this, diags_, file, b, known, "force module '" + f.kind + "'", [&](const std::string& key, const ast::Property& p) {
+  properties(diags_, file, b, known, "force module '" + f.kind + "'", [&](const std::string& key, const ast::Property& p) {
     given.insert(key);
     if (key == "target") {
       const Value v = eval(file, p.value, scope);
@@ -1232,7 +1238,7 @@ void Resolver::integrator_block(int file, const ast::Block& b, const Scope& scop
     diags_.error("L02", loc(file, b.names[0]), "unknown integrator '" + integ.method + "'",
                  near.empty() ? "" : "did you mean '" + near + "'?");
   }
-  properties(this, diags_, file, b, {"step", "rtol", "atol"}, "integrator", [&](const std::string& key, const ast::Property& p) {
+  properties(diags_, file, b, {"step", "rtol", "atol"}, "integrator", [&](const std::string& key, const ast::Property& p) {
     const Value v = eval(file, p.value, scope);
     if (v.kind == Value::Kind::invalid) return;
     if (key == "step") {
@@ -1406,13 +1412,11 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
   act.title = a.title ? *a.title : std::string();
   act.loc = loc(file, a.id);
   bool has_start = false, has_do = false, has_until = false, has_interval = false;
-  bool ok = true;
   for (const auto& c : a.clauses) {
     if (const auto* sc = boost::get<ast::StartClause>(&c)) {
       if (has_start) diags_.error("L04", loc(file, *sc), "action '" + act.id + "' has a second start clause");
       has_start = true;
       if (auto tr = trigger(file, sc->trigger)) act.trigger = std::move(*tr);
-      else ok = false;
     } else if (const auto* e = boost::get<ast::ExprClause>(&c)) {
       if (e->keyword == "interval") {
         if (has_interval) diags_.error("L04", loc(file, *e), "action '" + act.id + "' has a second interval");
@@ -1436,7 +1440,6 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
         const std::string near = nearest_name(act.actor_kind, manifests_.actor_names());
         diags_.error("L02", loc(file, dc->kind), "unknown actor kind '" + act.actor_kind + "'",
                      near.empty() ? "" : "did you mean '" + near + "'?");
-        ok = false;
         continue;
       }
       act.target_kind = m->target;
@@ -1444,7 +1447,6 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
       if (m->target != TargetKind::none) {
         if (!dc->target) {
           diags_.error("L04", loc(file, dc->kind), "a " + act.actor_kind + " actor needs a target " + plugin::to_string(m->target));
-          ok = false;
           continue;
         }
         act.target = symbol_path(*dc->target);
@@ -1454,7 +1456,6 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
           const std::string near = nearest_name(act.target, entity_names());
           diags_.error("L02", act.target_loc, "undefined name '" + act.target + "'",
                        near.empty() ? "" : "did you mean '" + near + "'?");
-          ok = false;
           continue;
         }
         const TargetKind have = ent->second.kind == EntityKind::joint ? TargetKind::joint
@@ -1466,7 +1467,6 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
           diags_.error("L15", act.target_loc,
                        "a " + act.actor_kind + " actor acts on a " + plugin::to_string(m->target) + ", but '" + act.target +
                            "' is a " + kind_names[static_cast<int>(ent->second.kind)]);
-          ok = false;
           continue;
         }
         if (have == TargetKind::joint) coord = doc_.model.joint(act.target)->coordinate_dimension();
@@ -1485,19 +1485,16 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
           const std::string near = nearest_name(p.key.head, known);
           diags_.error("L02", loc(file, p.key), "unknown setting '" + p.key.head + "' of the " + act.actor_kind + " actor",
                        near.empty() ? "" : "did you mean '" + near + "'?");
-          ok = false;
           unknown_setting = true;
           continue;
         }
         given.insert(spec->name);
         Setting s;
         if (setting(file, p, *spec, coord, Scope{}, s)) act.settings.push_back(std::move(s));
-        else ok = false;
-      }
+        }
       for (const auto& spec : m->settings)
         if (spec.required && !given.count(spec.name) && !unknown_setting) {
           diags_.error("L04", loc(file, dc->kind), "the " + act.actor_kind + " actor needs setting '" + spec.name + "'");
-          ok = false;
         } else if (!given.count(spec.name) && spec.default_value) {
           Setting s;
           s.name = spec.name;
@@ -1515,13 +1512,11 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
         u.reset();
       }
       if (u) act.until = std::move(u);
-      else ok = false;
       break;
     }
   if (!has_start) diags_.error("L04", act.loc, "action '" + act.id + "' has no start trigger", "add e.g. 'start at 0 s'");
   if (!has_do) diags_.error("L04", act.loc, "action '" + act.id + "' has no do clause", "add e.g. 'do normal'");
   if (!has_until) diags_.error("L04", act.loc, "action '" + act.id + "' has no end condition", "add e.g. 'until elapsed 1 min'");
-  (void)ok;
   if (!has_start) act.trigger.kind = Trigger::Kind::any;  // an empty `any` never fires
   doc_.scenario.actions.push_back(std::move(act));
 }
@@ -1594,27 +1589,27 @@ void Resolver::resolve() {
     }
   };
   for (const auto& j : doc_.model.joints) {
-    check_body(j.parent, j.loc, "parent of joint '" + j.name + "'");
-    check_body(j.child, j.loc, "child of joint '" + j.name + "'");
+    check_body(j.parent, j.parent_loc.valid() ? j.parent_loc : j.loc, "parent of joint '" + j.name + "'");
+    check_body(j.child, j.child_loc.valid() ? j.child_loc : j.loc, "child of joint '" + j.name + "'");
     if (j.child.empty() || (j.parent.empty() && j.kind != JointKind::free))
       diags_.error("L04", j.loc, "joint '" + j.name + "' needs a parent and a child body");
   }
   for (const auto& w : doc_.model.wires) {
-    for (const auto& [b, p] : {std::pair{w.from_body, w.from_point}, std::pair{w.to_body, w.to_point}}) {
+    for (const auto& [b, p, at] : {std::tuple{w.from_body, w.from_point, w.from_loc}, std::tuple{w.to_body, w.to_point, w.to_loc}}) {
       if (b.empty()) {
         diags_.error("L04", w.loc, "wire '" + w.name + "' needs 'from' and 'to' points");
         break;
       }
       const Body* body = doc_.model.body(b);
       if (!body) {
-        check_body(b, w.loc, "end of wire '" + w.name + "'");
+        check_body(b, at.valid() ? at : w.loc, "end of wire '" + w.name + "'");
         continue;
       }
       if (std::none_of(body->points.begin(), body->points.end(), [&](const Point& q) { return q.name == p; })) {
         std::vector<std::string> pts;
         for (const auto& q : body->points) pts.push_back(q.name);
         const std::string near = nearest_name(p, pts);
-        diags_.error("L02", w.loc, "undefined point '" + b + "." + p + "'", near.empty() ? "" : "did you mean '" + b + "." + near + "'?");
+        diags_.error("L02", at.valid() ? at : w.loc, "undefined point '" + b + "." + p + "'", near.empty() ? "" : "did you mean '" + b + "." + near + "'?");
       }
     }
   }

@@ -67,6 +67,7 @@ struct Joint {
   std::optional<double> lower, upper;  // coordinate limits [rad] or [m]
   double damping = 0;       // [N.m.s/rad] or [N.s/m]
   SourceLoc loc;
+  SourceLoc parent_loc, child_loc;
   // Dimension of the joint coordinate: angle for revolute, length for prismatic.
   Dimension coordinate_dimension() const;
 };
@@ -90,6 +91,7 @@ struct Wire {
   WireType type = WireType::wire;
   int parts = 1;        // falls of rope in the reeving
   SourceLoc loc;
+  SourceLoc from_loc, to_loc;
 };
 
 // A setting after checking against a manifest.
