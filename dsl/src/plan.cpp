@@ -318,9 +318,8 @@ class Planner {
           return std::nullopt;
         }
         if (x && y) return std::min(*x, *y);
-        // Either side may end the action; an unknown side may end it sooner.
-        if (x && !u1 && !y) return std::nullopt;
-        if (y && !u0 && !x) return std::nullopt;
+        // The known side bounds the duration; a state-dependent side may end it sooner.
+        if ((x && !u1) || (y && !u0)) p.note = "may end earlier on a state condition";
         return x ? x : y;
       }
       case Expr::Op::and_: {
