@@ -457,7 +457,7 @@ std::string plan_text(const Plan& plan) {
   for (const auto& a : plan.actions) {
     std::string bar(width, ' ');
     if (a.start && total > 0) {
-      const int s = static_cast<int>(std::floor(*a.start / total * width));
+      const int s = std::min(width - 1, static_cast<int>(std::floor(*a.start / total * width)));
       const int e = a.end ? static_cast<int>(std::ceil(*a.end / total * width)) : width;
       for (int c = std::max(0, s); c < std::min(width, std::max(e, s + 1)); ++c) bar[static_cast<std::size_t>(c)] = a.end ? '#' : '?';
     }
