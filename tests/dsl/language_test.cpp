@@ -93,6 +93,37 @@ stop when all done or time > 48 h
   EXPECT_EQ(s.stop->op, Expr::Op::or_);
 }
 
+TEST(Language, BodyActorAndForceModulesFollowTheirManifests) {
+  const LoadResult r = test::load(std::string(kModel) + R"(
+force damper D1 { target = Arm  linear = 10 kN.s/m }
+force contact C1 { target = Arm  with = Base  stiffness = 1e8 N/m  friction = 0.2 }
+force gravty G { }
+force damper D2 { target = Arm  linear = -1 N.s/m }
+force contact C2 { target = Arm  stiffness = 1 N }
+action Push { start at 0 s  do body Arm force = [10, 0, 0] kN, module = D1  until elapsed 30 s }
+action Kick { start at 0 s  do body Arm force = 10 kN  until elapsed 1 s }
+stop when all done
+)");
+  std::vector<std::pair<std::string, std::string>> got;
+  for (const auto& d : r.diagnostics.all()) got.emplace_back(d.code, d.message);
+  const std::vector<std::pair<std::string, std::string>> want = {
+      {"L02", "unknown force module 'gravty'"},
+      {"L07", "'linear' = -1 is outside its range [0, inf] (SI)"},
+      {"L04", "force module 'contact' needs setting 'with'"},
+      {"L08", "dimension mismatch: 'stiffness' needs stiffness (N/m), got force (N)"},
+      {"L08", "'force' needs a vector of 3 values of force (N)"},
+  };
+  EXPECT_EQ(got, want) << test::all_text(r);
+  const Action* push = r.doc.scenario.action("Push");
+  ASSERT_NE(push, nullptr);
+  EXPECT_EQ(push->target_kind, TargetKind::body);
+  EXPECT_DOUBLE_EQ(push->setting("force")->vector[0], 10e3);
+  EXPECT_EQ(push->setting("module")->symbol, "D1");
+  ASSERT_EQ(r.doc.model.forces.size(), 4u);
+  EXPECT_EQ(r.doc.model.forces[1].kind, "contact");
+  EXPECT_EQ(r.doc.model.forces[1].settings.size(), 3u);
+}
+
 TEST(Language, PrismaticJointRateIsALengthRate) {
   const LoadResult ok = test::load(std::string(kModel) +
                                    "action A { start at 0 s  do joint S1 rate = 1 m/min  until S1.position reaches 2 m }\n"
