@@ -305,7 +305,6 @@ void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnost
                   "no stop condition, and the end condition of '" + a.id + "' has no time bound: the scenario may never end",
                   "add 'stop when all done or time > ...' or 'or elapsed ...' to the end condition");
     }
-  (void)manifests;
 }
 
 }  // namespace scn::dsl

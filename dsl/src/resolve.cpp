@@ -103,7 +103,7 @@ class Resolver {
   Value eval(int file, const ast::Expr& e, const Scope& scope);
   Value eval(int file, const ast::Operand& o, const Scope& scope);
   Value eval_number(int file, const ast::Number& n);
-  std::optional<Quantity> unit_value(int file, const std::string& unit, SourceLoc at);
+  std::optional<Quantity> unit_value(const std::string& unit, SourceLoc at);
   Value combine(const std::string& op, Value a, Value b, SourceLoc at);
 
   // ---- conditions ----------------------------------------------------------------------
@@ -158,7 +158,6 @@ class Resolver {
   std::map<std::string, Entity> entities_;
   std::map<std::string, SourceLoc> unit_decls_;
   std::map<std::string, SourceLoc> scenario_names_;
-  std::set<std::string> used_joint_state_;
 };
 
 // ---- loading ------------------------------------------------------------------------------
@@ -323,10 +322,9 @@ std::optional<Vec3> Resolver::vec3(int file, const ast::Expr& e, const Scope& sc
 
 // ---- values -------------------------------------------------------------------------------
 
-std::optional<Quantity> Resolver::unit_value(int file, const std::string& unit, SourceLoc at) {
+std::optional<Quantity> Resolver::unit_value(const std::string& unit, SourceLoc at) {
   UnitParseError err{};
   if (auto q = units_.parse(unit, &err)) return q;
-  (void)file;
   std::string hint;
   if (param_index_.count(err.symbol)) {
     hint = "'" + err.symbol + "' is a parameter: write '* " + err.symbol + "' to multiply by it";
@@ -350,7 +348,7 @@ Value Resolver::eval_number(int file, const ast::Number& n) {
   // The unit starts after the number text; find it for the caret.
   const std::string& text = out_.sources.file(file).text;
   const std::size_t at = text.find(n.unit, n.offset);
-  const auto q = unit_value(file, n.unit, {file, at == std::string::npos ? n.offset : at});
+  const auto q = unit_value(n.unit, {file, at == std::string::npos ? n.offset : at});
   if (!q) {
     v.kind = Value::Kind::invalid;
     return v;
@@ -451,7 +449,7 @@ Value Resolver::eval(int file, const ast::Operand& o, const Scope& scope) {
       if (!vec.get().unit.empty()) {
         const std::string& text = r.out_.sources.file(file).text;
         const std::size_t at = text.find(vec.get().unit, text.find(']', vec.get().offset));
-        unit = r.unit_value(file, vec.get().unit, {file, at});
+        unit = r.unit_value(vec.get().unit, {file, at});
         if (!unit) return Value{};
       }
       bool first = true;
@@ -1256,7 +1254,7 @@ void Resolver::init_block(int file, const ast::Block& b, const Scope& scope) {
   for (const auto& item : b.items) {
     const auto* p = boost::get<ast::Property>(&item);
     if (!p) {
-      diags_.error("L01", b.items.empty() ? loc(file, b.kind) : loc(file, b.kind), "init holds 'name.state = value' lines only");
+      diags_.error("L01", loc(file, b.kind), "init holds 'name.state = value' lines only");
       continue;
     }
     const std::string path = symbol_path(p->key);
@@ -1623,7 +1621,7 @@ void Resolver::resolve() {
   for (auto& w : doc_.model.wires) {
     for (const auto& s : doc_.model.init.wires)
       if (s.wire == w.name) w.length0 = s.length;
-    if (w.length0 <= 0 && w.length0 == 0)
+    if (w.length0 == 0)  // a negative length was reported where it is written
       diags_.error("L04", w.loc, "wire '" + w.name + "' needs a length (length = ... m or init " + w.name + ".length)");
   }
   // Pass 3: the scenario; names of actions and guards first (triggers refer forward).
