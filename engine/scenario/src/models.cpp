@@ -455,7 +455,9 @@ void Supervisor::delta_ext(Time e) {
   for (const EventHit& h : event.values()) {
     if (h.owner == EventHit::Owner::kStop && h.rising) stop = true;
   }
-  if (!armed.empty() && plan_.has_stop && host_.stop_holds(t)) stop = true;
+  // The stop condition is a state condition (state events above) or depends on the
+  // actions' ends (`all done`): evaluate it at the start and whenever an action ends.
+  if ((!armed.empty() || !ended.empty()) && plan_.has_stop && host_.stop_holds(t)) stop = true;
   if (stop) {
     reason_ = Reason::kStopCondition;
     sigma_ = 0.0;

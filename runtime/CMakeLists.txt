@@ -1,0 +1,5 @@
+# The runtime: compiles a checked document (dsl IR) into the World and the scenario's DEVS
+# model, runs it and writes the results. The only layer that knows both dsl/ and engine/.
+scn_add_library(scn_runtime SOURCES src/simulation.cpp
+  DEPS scn::scn_dsl scn::scn_scenario scn::scn_solve scn::scn_mbd scn::plugin_api
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

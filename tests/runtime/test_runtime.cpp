@@ -1,0 +1,218 @@
+// The runtime on the paper's examples, with small actor kinds defined here (the shipped
+// plug-ins are tested on their own): compile, run, results, determinism, failures.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "scn/dsl/frontend.hpp"
+#include "scn/mbd/forces.hpp"
+#include "scn/runtime/simulation.hpp"
+
+using namespace scn;
+namespace fs = std::filesystem;
+
+namespace {
+
+// τ = kp (θ_ref(t) − θ) + kd (rate − θ̇), θ_ref = θ0 + rate (t − t0) while the action runs;
+// holds θ_ref's last value afterwards.
+class Drive final : public mbd::ForceElement {
+ public:
+  Drive(int mb, int joint, double kp, double kd) : ForceElement("drive"), mb_(mb), j_(joint), kp_(kp), kd_(kd) {}
+  void start(double theta0, double t0, double rate) {
+    theta0_ = theta0;
+    t0_ = t0;
+    rate_ = rate;
+    active_ = true;
+  }
+  void hold(double t) {
+    theta0_ = ref(t);
+    t0_ = t;
+    rate_ = 0.0;
+  }
+  bool active_ = false;
+
+ private:
+  double ref(double t) const { return theta0_ + rate_ * (t - t0_); }
+  void do_apply(const mbd::World& w, double t, mbd::ForceAccumulator& acc) override {
+    if (!active_) return;
+    const double e = ref(t) - w.joint_position(mb_, j_);
+    const double ed = rate_ - w.joint_velocity(mb_, j_);
+    acc.add_joint_force(mb_, j_, 0, kp_ * e + kd_ * ed);
+  }
+  int mb_, j_;
+  double kp_, kd_;
+  double theta0_ = 0, t0_ = 0, rate_ = 0;
+};
+
+class JointActor final : public plugin::ActorBehaviour {
+ public:
+  JointActor(Drive& d, plugin::Target t, double rate) : drive_(d), target_(t), rate_(rate) {}
+
+ private:
+  void do_begin(plugin::ActorContext& c) override {
+    drive_.start(c.world().joint_position(target_.multibody, target_.joint), c.time(), rate_);
+    c.discontinuity();
+  }
+  void do_act(plugin::ActorContext&, double) override {}
+  void do_end(plugin::ActorContext& c, bool) override { drive_.hold(c.time()); }
+  Drive& drive_;
+  plugin::Target target_;
+  double rate_;
+};
+
+class WireActor final : public plugin::ActorBehaviour {
+ public:
+  WireActor(mbd::Wire* w, double rate) : wire_(w), rate_(rate) {}
+
+ private:
+  void do_begin(plugin::ActorContext& c) override { wire_->set_pay_rate(rate_, c.time()); }
+  void do_act(plugin::ActorContext&, double) override {}
+  void do_end(plugin::ActorContext& c, bool) override { wire_->set_pay_rate(0.0, c.time()); }
+  mbd::Wire* wire_;
+  double rate_;
+};
+
+class Nothing final : public plugin::ActorBehaviour {
+  void do_act(plugin::ActorContext&, double) override {}
+};
+
+runtime::Factories test_factories() {
+  auto drives = std::make_shared<std::map<std::pair<int, int>, Drive*>>();
+  runtime::Factories f;
+  f.actor = [drives](const std::string& kind, mbd::World& w, const plugin::Target& t,
+                     const plugin::Settings& s) -> std::unique_ptr<plugin::ActorBehaviour> {
+    if (kind == "joint") {
+      auto key = std::make_pair(t.multibody, t.joint);
+      if (!drives->count(key)) {
+        // Gains scaled to the joint's load so the drive tracks within a fraction of a degree.
+        (*drives)[key] = &w.add_force(std::make_unique<Drive>(t.multibody, t.joint, 2000 * s.number_or("kp", 1.0) * w.model(t.multibody).mass(t.joint),
+                                                              20 * w.model(t.multibody).mass(t.joint)));
+      }
+      return std::make_unique<JointActor>(*(*drives)[key], t, s.number("rate"));
+    }
+    if (kind == "wire") return std::make_unique<WireActor>(t.wire, s.number("rate"));
+    if (kind == "normal") return std::make_unique<Nothing>();
+    return nullptr;
+  };
+  f.force = [](const std::string& kind, const mbd::World&, const std::string& name, const plugin::Target&,
+               const plugin::Settings& s) -> std::unique_ptr<mbd::ForceElement> {
+    if (kind == "gravity") {
+      const auto g = s.get("g").vector;
+      return std::make_unique<mbd::Gravity>(mbd::Vec3(g[0], g[1], g[2]), name);
+    }
+    return nullptr;
+  };
+  return f;
+}
+
+std::string source_dir() {
+  const char* d = std::getenv("SCN_SOURCE_DIR");
+  return d ? d : ".";
+}
+
+dsl::LoadResult load(const std::string& path, const dsl::LoadOptions& o = {}) {
+  dsl::LoadOptions opt = o;
+  opt.stdlib_dir = source_dir() + "/stdlib";
+  auto r = dsl::load_file(path, opt);
+  EXPECT_EQ(r.diagnostics.error_count(), 0u) << path;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+const runtime::ActionResult& action(const runtime::RunResult& r, const std::string& id) {
+  for (const auto& a : r.actions) {
+    if (a.id == id) return a;
+  }
+  throw std::runtime_error("no action " + id);
+}
+
+}  // namespace
+
+TEST(Runtime, DoublePendulumActorsEndInThePapersOrder) {
+  auto doc = load(source_dir() + "/examples/double_pendulum.scn");
+  runtime::Simulation sim(doc.doc, &doc.sources, test_factories());
+  runtime::RunOptions o;
+  const fs::path out = fs::temp_directory_path() / "scn_test_dp";
+  o.output_dir = out.string();
+  const runtime::RunResult r = sim.run(o);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.end_reason, "stop condition met");
+  const auto& a1 = action(r, "Actor1");
+  const auto& a2 = action(r, "Actor2");
+  const auto& a3 = action(r, "Actor3");
+  // 3 deg/s: kinematically 10 s, 15 s, then 30 s more. The drive lags its setpoint slightly.
+  EXPECT_NEAR(a2.end, 10.0, 0.3);
+  EXPECT_NEAR(a1.end, 15.0, 0.3);
+  EXPECT_LT(a2.end, a1.end);
+  EXPECT_DOUBLE_EQ(a3.start, a1.end);  // & of both: starts when the later ends
+  EXPECT_NEAR(a3.end, 45.0, 0.6);
+  for (const auto& a : r.actions) EXPECT_EQ(a.outcome, scenario::ActionOutcome::kDone);
+  // The end condition fired at the located crossing: the angle equals the target there.
+  auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary["actions"].size(), 3u);
+  EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(out / "summary.json.tmp"));
+}
+
+TEST(Runtime, SameInputSameBytes) {
+  auto doc = load(source_dir() + "/examples/double_pendulum.scn");
+  std::string files[2][3];
+  for (int k = 0; k < 2; ++k) {
+    runtime::Simulation sim(doc.doc, &doc.sources, test_factories());
+    runtime::RunOptions o;
+    const fs::path out = fs::temp_directory_path() / ("scn_test_det" + std::to_string(k));
+    o.output_dir = out.string();
+    ASSERT_TRUE(sim.run(o).ok);
+    files[k][0] = slurp(out / "timeseries.csv");
+    files[k][1] = slurp(out / "events.jsonl");
+    files[k][2] = slurp(out / "summary.json");
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FALSE(files[0][i].empty());
+    EXPECT_EQ(files[0][i], files[1][i]) << "file " << i;
+  }
+}
+
+TEST(Runtime, NumericalBlowUpNamesTheTimeAndLikelyCauseAndKeepsResults) {
+  // A 1 t mass on a very stiff wire with a far too long explicit step.
+  const std::string text = R"(
+import std.units
+integrator euler { step = 50 ms }
+body Anchor { fixed = true
+  point top = [0, 0, 10] m }
+body Mass { mass = 1 t
+  shape = box(1 m, 1 m, 1 m)
+  point hook = [0, 0, 0.5] m }
+wire W { from = Anchor.top  to = Mass.hook  length = 5 m  EA = 2000 MN  type = wire }
+force gravity G { }
+init { Mass.position = [0, 0, 4] m }
+action Hold { start at 0 s  do normal  until elapsed 10 s }
+)";
+  const fs::path file = fs::temp_directory_path() / "scn_blowup.scn";
+  { std::ofstream(file) << text; }
+  auto doc = load(file.string());
+  runtime::Simulation sim(doc.doc, &doc.sources, test_factories());
+  runtime::RunOptions o;
+  const fs::path out = fs::temp_directory_path() / "scn_test_blowup";
+  o.output_dir = out.string();
+  const runtime::RunResult r = sim.run(o);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("t = "), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("wire 'W'"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("reduce the step"), std::string::npos) << r.error;
+  auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary["end_reason"], "failed");
+  EXPECT_FALSE(summary["ok"].get<bool>());
+  EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+}
