@@ -1,0 +1,72 @@
+#pragma once
+// The joint actor's controller as a force element, so the PID acts inside the dynamics
+// (every right-hand-side evaluation) rather than once per DEVS step.
+//
+//   θ_ref(t) = θ_0 + rate·(t − t_0), clamped at the target when there is one
+//   e = θ_ref − θ,  ė = θ̇_ref − θ̇,  I = Σ e·dt (accumulated by the actor's act())
+//   τ = M̂·(kp·ω²·e + ki·ω³·I + kd·ω·ė)     (N·m or N on the joint's coordinate)
+// M̂ is the joint's diagonal entry of the mass matrix when the action begins (kg·m² or kg),
+// ω the controller bandwidth (1/s); kp, ki, kd are dimensionless, so the defaults (1, 0.2, 2:
+// a critically damped PD with a slow integral) suit a 1 kg link and a 3500 t block alike.
+#include <optional>
+#include <string>
+
+#include <scn/mbd/world.hpp>
+
+namespace scn::plugins {
+
+class JointPid final : public mbd::ForceElement {
+ public:
+  struct Gains {
+    double kp = 1.0, ki = 0.2, kd = 2.0;
+    double bandwidth = 2.0;  // ω (1/s)
+    double inertia = 1.0;    // M̂
+  };
+  JointPid(std::string name, int multibody, int joint) : ForceElement(std::move(name)), mb_(multibody), joint_(joint) {
+    set_enabled(false);
+  }
+  void set_gains(const Gains& g) { g_ = g; }
+  /// The reference starts at θ_0 at t_0 and moves at `rate`, stopping at `target` if given.
+  void drive(double theta0, double rate, double t0, std::optional<double> target) {
+    theta0_ = theta0;
+    rate_ = rate;
+    t0_ = t0;
+    target_ = target;
+  }
+  void hold_at(double theta, double t) { drive(theta, 0.0, t, std::nullopt); }
+  void reset_integral() { integral_ = 0.0; }
+  void add_integral(double e_dt) { integral_ += e_dt; }
+
+  double reference(double t) const {
+    const double r = theta0_ + rate_ * (t - t0_);
+    if (!target_) return r;
+    return rate_ >= 0.0 ? std::min(r, *target_) : std::max(r, *target_);
+  }
+  double reference_rate(double t) const { return reference_reached(t) ? 0.0 : rate_; }
+  bool reference_reached(double t) const {
+    if (!target_) return false;
+    const double r = theta0_ + rate_ * (t - t0_);
+    return rate_ >= 0.0 ? r >= *target_ : r <= *target_;
+  }
+  std::optional<double> target() const { return target_; }
+  double effort() const { return effort_; }
+  int multibody() const { return mb_; }
+  int joint() const { return joint_; }
+
+ private:
+  void do_apply(const mbd::World& w, double t, mbd::ForceAccumulator& acc) override {
+    const double e = reference(t) - w.joint_position(mb_, joint_);
+    const double ed = reference_rate(t) - w.joint_velocity(mb_, joint_);
+    const double om = g_.bandwidth;
+    effort_ = g_.inertia * (g_.kp * om * om * e + g_.ki * om * om * om * integral_ + g_.kd * om * ed);
+    acc.add_joint_force(mb_, joint_, 0, effort_);
+  }
+  int mb_, joint_;
+  Gains g_;
+  double theta0_ = 0.0, rate_ = 0.0, t0_ = 0.0;
+  std::optional<double> target_;
+  double integral_ = 0.0;
+  double effort_ = 0.0;
+};
+
+}  // namespace scn::plugins

@@ -1,0 +1,88 @@
+// Actor kind `wire`: pays a wire in or out at a rate (L0 changes continuously), optionally
+// to a target unstretched length, and can switch it between wire and spring behaviour.
+#include <optional>
+
+#include <scn/mbd/forces.hpp>
+#include <scn/plugin/spec.hpp>
+
+#include "kinds.hpp"
+
+namespace scn::plugins {
+namespace {
+
+using namespace plugin;
+namespace d = plugin::dim;
+
+ActorManifest wire_manifest() {
+  ActorManifest m;
+  m.name = "wire";
+  m.target = TargetKind::wire;
+  m.description = "pays a wire in (negative rate) or out (positive) towards a length";
+  m.settings = {
+      quantity("rate", d::velocity).required().describe("pay-out rate of the unstretched length"),
+      symbol("type", {"wire", "spring"}).describe("a wire goes slack in compression, a spring does not"),
+      quantity("length", d::length).min(0.0).describe("target unstretched length; ends the action"),
+  };
+  m.observables = {
+      observable("length", d::length, "unstretched length"),
+      observable("tension", d::force, "axial force"),
+      observable("rate", d::velocity, "pay-out rate"),
+  };
+  m.driven_observable = "length";
+  m.rate_setting = "rate";
+  return m;
+}
+
+class WireBehaviour final : public ActorBehaviour {
+ public:
+  WireBehaviour(mbd::Wire& wire, double rate, std::optional<mbd::Wire::Type> type, std::optional<double> length)
+      : wire_(wire), rate_(rate), type_(type), length_(length) {}
+
+ private:
+  void do_begin(ActorContext& c) override {
+    if (type_) wire_.set_type(*type_);
+    wire_.set_pay_rate(rate_, c.time());
+    c.discontinuity();
+  }
+  void do_act(ActorContext&, double) override {}
+  bool do_check(ActorContext& c) override { return reached(c.time()); }
+  void do_end(ActorContext& c, bool interrupted) override {
+    const double t = c.time();
+    if (!interrupted && reached(t)) wire_.set_unstretched_length(*length_, t);
+    wire_.set_pay_rate(0.0, t);
+    c.discontinuity();
+  }
+  bool reached(double t) const {
+    if (!length_) return false;
+    const double L0 = wire_.unstretched_length(t);
+    return rate_ < 0.0 ? L0 <= *length_ : L0 >= *length_;
+  }
+  mbd::Wire& wire_;
+  double rate_;
+  std::optional<mbd::Wire::Type> type_;
+  std::optional<double> length_;
+};
+
+class WireKind final : public ActorKind {
+ public:
+  const ActorManifest& manifest() const override { return m_; }
+  std::unique_ptr<ActorBehaviour> create(mbd::World&, const Target& target, const Settings& s) const override {
+    check_settings("wire actor", m_.settings, s);
+    if (target.kind != TargetKind::wire || target.wire == nullptr)
+      throw SettingError("wire actor needs a wire target, got '" + target.name + "'");
+    std::optional<mbd::Wire::Type> type;
+    if (s.has("type")) type = s.get("type").text == "spring" ? mbd::Wire::Type::spring : mbd::Wire::Type::wire;
+    std::optional<double> length;
+    if (s.has("length")) length = s.number("length");
+    return std::make_unique<WireBehaviour>(*target.wire, s.number("rate"), type, length);
+  }
+
+ private:
+  ActorManifest m_ = wire_manifest();
+};
+
+}  // namespace
+
+std::unique_ptr<plugin::ActorKind> make_wire_kind() { return std::make_unique<WireKind>(); }
+
+}  // namespace scn::plugins

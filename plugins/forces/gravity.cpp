@@ -1,0 +1,37 @@
+// Force module `gravity`: uniform gravity on every body (mbd::Gravity), F_i = m_i·g.
+#include <scn/mbd/forces.hpp>
+#include <scn/plugin/spec.hpp>
+
+#include "../common/body_util.hpp"
+#include "modules.hpp"
+
+namespace scn::plugins {
+namespace {
+
+using namespace plugin;
+
+class GravityModule final : public ForceModuleKind {
+ public:
+  GravityModule() {
+    m_.name = "gravity";
+    m_.target = TargetKind::none;
+    m_.description = "uniform gravity on every body, F = m·g at the centre of mass";
+    m_.settings = {vector3("g", dim::acceleration).describe("gravity vector, world axes (default [0, 0, -9.81] m/s^2)")};
+  }
+  const ForceModuleManifest& manifest() const override { return m_; }
+  std::unique_ptr<mbd::ForceElement> create(const mbd::World&, const std::string& instance, const Target&,
+                                            const Settings& s) const override {
+    check_settings("gravity", m_.settings, s);
+    const mbd::Vec3 g = s.has("g") ? to_vec(s.get("g").vector) : mbd::Vec3(0.0, 0.0, -9.81);
+    return std::make_unique<mbd::Gravity>(g, instance);
+  }
+
+ private:
+  ForceModuleManifest m_;
+};
+
+}  // namespace
+
+std::unique_ptr<plugin::ForceModuleKind> make_gravity_module() { return std::make_unique<GravityModule>(); }
+
+}  // namespace scn::plugins
