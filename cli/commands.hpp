@@ -14,6 +14,7 @@ struct LintOptions {
   bool json = false;
   bool werror = false;
   Overrides overrides;
+  std::vector<std::string> plugin_path;  // --plugin-path, searched first
 };
 // Exit code: 0 clean (warnings allowed), 1 errors (or warnings with werror), 2 unreadable file.
 int lint(const LintOptions& options, std::ostream& out, std::ostream& err);
@@ -23,9 +24,18 @@ struct PlanOptions {
   bool json = false;
   std::string dot_file;
   Overrides overrides;
+  std::vector<std::string> plugin_path;
 };
 // Exit code as for lint; the plan is printed only when the file has no errors.
 int plan(const PlanOptions& options, std::ostream& out, std::ostream& err);
+
+struct PluginsOptions {
+  bool json = false;
+  std::vector<std::string> plugin_path;
+};
+// Lists the plug-ins found: kinds, modules, settings, the file each came from.
+// Exit code: 0, or 1 when a plug-in could not be loaded (the message says why).
+int plugins(const PluginsOptions& options, std::ostream& out, std::ostream& err);
 
 // Splits "name=value"; false when there is no '='.
 bool split_override(const std::string& text, std::pair<std::string, std::string>& out);

@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "plugin_support.hpp"
 #include "scn/dsl/frontend.hpp"
 
 namespace scn::cli {
@@ -16,6 +17,9 @@ bool split_override(const std::string& text, std::pair<std::string, std::string>
 int lint(const LintOptions& options, std::ostream& out, std::ostream& err) {
   dsl::LoadOptions load;
   load.overrides = options.overrides;
+  const auto plugins = load_plugins(options.plugin_path);
+  print_report(plugins->report, err);
+  load.manifests = &plugins->manifests;
   bool unreadable = false;
   std::size_t errors = 0, warnings = 0;
   nlohmann::ordered_json files = nlohmann::ordered_json::array();

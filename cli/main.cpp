@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   lint_cmd->add_option("--format", lint_format, "text or json")->check(CLI::IsMember({"text", "json"}));
   lint_cmd->add_flag("--werror", lint.werror, "fail on warnings");
   lint_cmd->add_option("--set", lint_sets, "override a parameter: name=value");
+  lint_cmd->add_option("--plugin-path", lint.plugin_path, "a folder of plug-ins, searched first (repeatable)");
 
   scn::cli::PlanOptions plan;
   std::vector<std::string> plan_sets;
@@ -41,6 +42,12 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("--json", plan.json, "JSON output");
   plan_cmd->add_option("--dot", plan.dot_file, "write the actor graph for Graphviz");
   plan_cmd->add_option("--set", plan_sets, "override a parameter: name=value");
+  plan_cmd->add_option("--plugin-path", plan.plugin_path, "a folder of plug-ins, searched first (repeatable)");
+
+  scn::cli::PluginsOptions plugins;
+  auto* plugins_cmd = app.add_subcommand("plugins", "list the actor kinds and force modules the plug-ins provide");
+  plugins_cmd->add_flag("--json", plugins.json, "JSON output");
+  plugins_cmd->add_option("--plugin-path", plugins.plugin_path, "a folder of plug-ins, searched first (repeatable)");
 
   CLI11_PARSE(app, argc, argv);
 
@@ -53,5 +60,6 @@ int main(int argc, char** argv) {
     if (!parse_overrides(plan_sets, plan.overrides)) return 2;
     return scn::cli::plan(plan, std::cout, std::cerr);
   }
+  if (*plugins_cmd) return scn::cli::plugins(plugins, std::cout, std::cerr);
   return 0;
 }

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "plugin_support.hpp"
 #include "scn/dsl/frontend.hpp"
 #include "scn/dsl/plan.hpp"
 
@@ -10,6 +11,9 @@ namespace scn::cli {
 int plan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
   dsl::LoadOptions load;
   load.overrides = options.overrides;
+  const auto plugins = load_plugins(options.plugin_path);
+  print_report(plugins->report, err);
+  load.manifests = &plugins->manifests;
   const dsl::LoadResult r = dsl::load_file(options.file, load);
   if (r.unreadable) {
     err << "scn: error: cannot read file '" << options.file << "'\n";
@@ -20,8 +24,7 @@ int plan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
     err << "scn plan: " << r.diagnostics.error_count() << " error(s); no plan\n";
     return 1;
   }
-  const dsl::ManifestRegistry manifests = dsl::builtin_manifests();
-  const dsl::Plan p = dsl::make_plan(r.doc, manifests);
+  const dsl::Plan p = dsl::make_plan(r.doc, plugins->manifests);
   out << (options.json ? dsl::plan_json(p) : dsl::plan_text(p));
   if (!options.dot_file.empty()) {
     std::ofstream dot(options.dot_file);

@@ -11,6 +11,8 @@ function(scn_add_plugin name)
   target_link_libraries(${name} PRIVATE scn::plugin_api ${A_DEPS})
   set_target_properties(${name} PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                            POSITION_INDEPENDENT_CODE ON)
+  # No STB_GNU_UNIQUE symbols: they would make the library impossible to unload.
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   # Static libraries linked in (scn_mbd, ...) stay private to the plug-in.
   target_link_options(${name} PRIVATE "LINKER:--exclude-libs,ALL")
   if(A_OUTPUT_DIRECTORY)

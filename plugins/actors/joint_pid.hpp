@@ -6,7 +6,7 @@
 //   e = θ_ref − θ,  ė = θ̇_ref − θ̇,  I = Σ e·dt (accumulated by the actor's act())
 //   τ = M̂·(kp·ω²·e + ki·ω³·I + kd·ω·ė)     (N·m or N on the joint's coordinate)
 // M̂ is the joint's diagonal entry of the mass matrix when the action begins (kg·m² or kg),
-// ω the controller bandwidth (1/s); kp, ki, kd are dimensionless, so the defaults (1, 0.2, 2:
+// ω the controller bandwidth (1/s); kp, ki, kd are dimensionless, so the defaults (1, 0.5, 2, ω = 10/s:
 // a critically damped PD with a slow integral) suit a 1 kg link and a 3500 t block alike.
 #include <optional>
 #include <string>
@@ -18,8 +18,8 @@ namespace scn::plugins {
 class JointPid final : public mbd::ForceElement {
  public:
   struct Gains {
-    double kp = 1.0, ki = 0.2, kd = 2.0;
-    double bandwidth = 2.0;  // ω (1/s)
+    double kp = 1.0, ki = 0.5, kd = 2.0;
+    double bandwidth = 10.0;  // ω (1/s)
     double inertia = 1.0;    // M̂
   };
   JointPid(std::string name, int multibody, int joint) : ForceElement(std::move(name)), mb_(multibody), joint_(joint) {
