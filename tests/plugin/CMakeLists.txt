@@ -35,6 +35,7 @@ if(TARGET scn)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
                    -DGENERATOR=${CMAKE_GENERATOR}
                    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                   "-DCXX_FLAGS=$<$<BOOL:${SCN_SANITIZE}>:-fsanitize=address,undefined>"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
   set_tests_properties(plugin.install_and_example PROPERTIES TIMEOUT 900)
 endif()
