@@ -37,6 +37,22 @@ struct PluginsOptions {
 // Exit code: 0, or 1 when a plug-in could not be loaded (the message says why).
 int plugins(const PluginsOptions& options, std::ostream& out, std::ostream& err);
 
+struct RunOptions {
+  std::string file;
+  std::string output_dir;          // -o; empty: results/<file stem>
+  double record_interval = 0.1;    // --record [s]
+  double until = 1e300;            // --until [s]
+  bool quiet = false;
+  Overrides overrides;
+  std::vector<std::string> plugin_path;
+};
+// Exit code: 0 run completed, 1 errors in the file or a failed run (results so far are
+// kept), 2 unreadable file, 130 interrupted by Ctrl-C (results kept).
+int run(const RunOptions& options, std::ostream& out, std::ostream& err);
+
+// "10", "10 s", "500 ms", "5 min", "2 h" → seconds; false for anything else or <= 0.
+bool parse_time(const std::string& text, double& seconds);
+
 // Splits "name=value"; false when there is no '='.
 bool split_override(const std::string& text, std::pair<std::string, std::string>& out);
 

@@ -49,7 +49,37 @@ int main(int argc, char** argv) {
   plugins_cmd->add_flag("--json", plugins.json, "JSON output");
   plugins_cmd->add_option("--plugin-path", plugins.plugin_path, "a folder of plug-ins, searched first (repeatable)");
 
+  scn::cli::RunOptions run;
+  std::vector<std::string> run_sets;
+  std::string run_until, run_record = "0.1 s";
+  auto* run_cmd = app.add_subcommand("run", "simulate a scenario and write its results");
+  run_cmd->add_option("file", run.file, "scenario file")->required();
+  run_cmd->add_option("-o,--output", run.output_dir, "results folder (default: results/<file name>)");
+  run_cmd->add_option("--set", run_sets, "override a parameter: name=value");
+  run_cmd->add_option("--until", run_until, "end time, e.g. 600, 10 min, 2 h");
+  run_cmd->add_option("--record", run_record, "sampling interval of timeseries.csv (default 0.1 s)");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
+  run_cmd->add_option("--plugin-path", run.plugin_path, "a folder of plug-ins, searched first (repeatable)");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*run_cmd) {
+    if (!parse_overrides(run_sets, run.overrides)) return 2;
+    if (!run_until.empty() && !scn::cli::parse_time(run_until, run.until)) {
+      std::cerr << "scn: error: --until expects a time such as 600, 10 min or 2 h, got '" << run_until << "'\n";
+      return 2;
+    }
+    if (!scn::cli::parse_time(run_record, run.record_interval)) {
+      std::cerr << "scn: error: --record expects a time such as 0.1 s or 1 min, got '" << run_record << "'\n";
+      return 2;
+    }
+    if (run.output_dir.empty()) {
+      std::string stem = run.file.substr(run.file.find_last_of('/') + 1);
+      stem = stem.substr(0, stem.find_last_of('.'));
+      run.output_dir = "results/" + stem;
+    }
+    return scn::cli::run(run, std::cout, std::cerr);
+  }
 
   if (*lint_cmd) {
     lint.json = lint_format == "json";

@@ -89,9 +89,14 @@ runtime::Factories test_factories() {
     if (kind == "joint") {
       auto key = std::make_pair(t.multibody, t.joint);
       if (!drives->count(key)) {
-        // Gains scaled to the joint's load so the drive tracks within a fraction of a degree.
-        (*drives)[key] = &w.add_force(std::make_unique<Drive>(t.multibody, t.joint, 2000 * s.number_or("kp", 1.0) * w.model(t.multibody).mass(t.joint),
-                                                              20 * w.model(t.multibody).mass(t.joint)));
+        // Gains from the joint's effective inertia M_jj: a 40 rad/s, critically damped loop,
+        // which tracks a slow setpoint within a fraction of a degree under gravity.
+        mbd::MatX M = mbd::MatX::Zero(w.nv(), w.nv());
+        w.mass_matrix(w.q(), M);
+        const double Mjj = M(w.v_offset(t.multibody) + w.model(t.multibody).idx_v(t.joint),
+                             w.v_offset(t.multibody) + w.model(t.multibody).idx_v(t.joint));
+        const double omega = 40.0;
+        (*drives)[key] = &w.add_force(std::make_unique<Drive>(t.multibody, t.joint, Mjj * omega * omega, 2.0 * Mjj * omega));
       }
       return std::make_unique<JointActor>(*(*drives)[key], t, s.number("rate"));
     }
@@ -215,4 +220,61 @@ action Hold { start at 0 s  do normal  until elapsed 10 s }
   EXPECT_EQ(summary["end_reason"], "failed");
   EXPECT_FALSE(summary["ok"].get<bool>());
   EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+}
+
+TEST(Runtime, TableThreeTwoLinkArmLiftsAndLowersTheBlock) {
+  auto doc = load(source_dir() + "/examples/two_link_arm.scn");
+  runtime::Simulation sim(doc.doc, &doc.sources, test_factories());
+  runtime::RunOptions o;
+  o.record_interval = 10.0;
+  const fs::path out = fs::temp_directory_path() / "scn_test_arm";
+  o.output_dir = out.string();
+  const runtime::RunResult r = sim.run(o);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double m = 60.0;
+  const auto &a1 = action(r, "A1"), &a2 = action(r, "A2"), &a3 = action(r, "A3"), &a4 = action(r, "A4"),
+             &a5 = action(r, "A5"), &a6 = action(r, "A6");
+  for (const auto& a : r.actions) EXPECT_EQ(a.outcome, scenario::ActionOutcome::kDone) << a.id;
+  EXPECT_DOUBLE_EQ(a1.start, 0.0);
+  EXPECT_DOUBLE_EQ(a2.start, 0.0);
+  EXPECT_NEAR(a3.start, std::max(a1.end, a2.end) + m, 1e-6);  // A1 & A2, interval 1 min
+  EXPECT_NEAR(a4.start, a3.end + m, 1e-6);
+  EXPECT_NEAR(a5.start, a3.end + m, 1e-6);
+  EXPECT_NEAR(a6.start, std::max(a4.end, a5.end) + m, 1e-6);
+  // W1's length is the winch's: 15 m → 10 m at 0.1 m/min is 50 min exactly.
+  EXPECT_NEAR(a3.end - a3.start, 50 * m, 1e-3);
+  EXPECT_NEAR(a6.end - a6.start, 100 * m, 1e-3);
+  // Joint actors end where the measured angle crosses the target: the plan's times, give or
+  // take the drive's lag.
+  EXPECT_NEAR(a1.end, 50 * m, 30.0);
+  EXPECT_NEAR(a2.end, 100 * m, 30.0);
+
+  // With the block at rest the tension in W1 equals its weight to 1 %: read the time series
+  // in the middle of the minute's interval after A3 (hoisting stopped, arm still).
+  std::ifstream csv(out / "timeseries.csv");
+  std::string header;
+  std::getline(csv, header);
+  std::vector<std::string> cols;
+  std::stringstream hs(header);
+  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+  };
+  const std::size_t ct = col("time"), cT = col("W1.tension");
+  ASSERT_LT(cT, cols.size());
+  const double weight = 50e3 * 9.81;
+  const double t_rest = a3.end + 0.5 * m;
+  bool seen = false;
+  for (std::string line; std::getline(csv, line);) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::atof(c.c_str()));
+    if (std::abs(v[ct] - t_rest) <= 5.0) {
+      EXPECT_NEAR(v[cT], weight, 0.01 * weight) << "t = " << v[ct];
+      seen = true;
+    }
+  }
+  EXPECT_TRUE(seen);
+  ASSERT_EQ(r.wires.size(), 1u);
+  EXPECT_GT(r.wires[0].max_tension, weight);
 }

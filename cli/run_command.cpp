@@ -1,0 +1,117 @@
+// scn run: load, check and compile a scenario, simulate it, write the results folder.
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "plugin_support.hpp"
+#include "scn/dsl/frontend.hpp"
+#include "scn/runtime/simulation.hpp"
+
+namespace scn::cli {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
+
+std::string seconds_text(double s) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(s < 100 ? 3 : 1) << s;
+  return os.str();
+}
+
+}  // namespace
+
+bool parse_time(const std::string& text, double& seconds) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  std::string unit = text.substr(used);
+  unit.erase(0, unit.find_first_not_of(' '));
+  double f = 0;
+  if (unit.empty() || unit == "s") f = 1;
+  else if (unit == "ms") f = 1e-3;
+  else if (unit == "min") f = 60;
+  else if (unit == "h") f = 3600;
+  else return false;
+  seconds = v * f;
+  return std::isfinite(seconds) && seconds > 0;
+}
+
+int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
+  auto plugins = load_plugins(o.plugin_path);
+  print_report(plugins->report, err);
+
+  dsl::LoadOptions lo;
+  lo.overrides = o.overrides;
+  lo.manifests = &plugins->manifests;
+  dsl::LoadResult loaded = dsl::load_file(o.file, lo);
+  for (const auto& d : loaded.diagnostics.all()) err << dsl::format_text(loaded.sources, d);
+  if (loaded.unreadable) return 2;
+  if (loaded.diagnostics.error_count() > 0) {
+    err << "scn: " << o.file << ": " << loaded.diagnostics.error_count()
+        << " error(s); nothing was run (see `scn lint " << o.file << "`)\n";
+    return 1;
+  }
+
+  const plugin::Registry& reg = plugins->registry;
+  runtime::Factories f;
+  f.actor = [&reg](const std::string& kind, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
+    return reg.create_actor(kind, w, t, s);
+  };
+  f.force = [&reg](const std::string& kind, const mbd::World& w, const std::string& name, const plugin::Target& t,
+                   const plugin::Settings& s) { return reg.create_force(kind, w, name, t, s); };
+
+  std::unique_ptr<runtime::Simulation> sim;
+  try {
+    sim = std::make_unique<runtime::Simulation>(loaded.doc, &loaded.sources, f);
+  } catch (const std::exception& e) {
+    err << "scn: error: " << e.what() << "\n";
+    return 1;
+  }
+
+  runtime::RunOptions ro;
+  ro.output_dir = o.output_dir;
+  ro.record_interval = o.record_interval;
+  ro.until = o.until;
+  ro.progress = !o.quiet && isatty(STDERR_FILENO);
+  ro.interrupt = &g_interrupted;
+  auto previous = std::signal(SIGINT, on_sigint);
+  const runtime::RunResult r = sim->run(ro);
+  std::signal(SIGINT, previous);
+
+  out << o.file << ": " << r.end_reason << " at t = " << seconds_text(r.end_time) << " s\n";
+  out << "  " << std::left << std::setw(12) << "action" << std::setw(15) << "outcome" << std::right << std::setw(12)
+      << "start [s]" << std::setw(12) << "end [s]" << "\n";
+  for (const auto& a : r.actions) {
+    out << "  " << std::left << std::setw(12) << a.id << std::setw(15) << scenario::to_string(a.outcome) << std::right
+        << std::setw(12) << (a.start >= 0 ? seconds_text(a.start) : "-") << std::setw(12)
+        << (a.end >= 0 ? seconds_text(a.end) : "-") << "\n";
+  }
+  for (const auto& w : r.wires) {
+    out << "  wire " << w.name << ": max tension " << std::setprecision(6) << w.max_tension / 1e3 << " kN at t = "
+        << seconds_text(w.time_of_max) << " s\n";
+  }
+  out << "  " << r.integrator_steps << " integrator steps, " << r.devs_transitions << " DEVS transitions, "
+      << seconds_text(r.wall_seconds) << " s wall (" << std::setprecision(4)
+      << (r.wall_seconds > 0 ? r.end_time / r.wall_seconds : 0.0) << "x real time)\n";
+  if (!o.output_dir.empty()) out << "  results in " << o.output_dir << "/ (timeseries.csv, events.jsonl, summary.json)\n";
+  if (!r.ok) {
+    err << "scn: error: " << r.error << "\n";
+    return 1;
+  }
+  if (r.end_reason.rfind("interrupted", 0) == 0) return 130;
+  return 0;
+}
+
+}  // namespace scn::cli
