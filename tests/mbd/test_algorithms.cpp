@@ -171,7 +171,8 @@ TEST(Spatial, RevoluteInertiaTransformEqualsGeneral) {
     X.E = rot_z(a).transpose();
     X.r = scn::test::random_vec(rng, 2.0);
     const Mat6 M = spatial_inertia(2.0, scn::test::random_vec(rng), Vec3(1.0, 1.5, 2.0).asDiagonal());
-    EXPECT_LT((transform_inertia_revolute(std::cos(a), std::sin(a), X.r, M) - transform_inertia_to_parent(X, M)).norm(),
-              1e-12);
+    Mat6 fast;
+    transform_inertia_revolute(std::cos(a), std::sin(a), X.r, M, fast);
+    EXPECT_LT((fast - transform_inertia_to_parent(X, M)).norm(), 1e-12);
   }
 }

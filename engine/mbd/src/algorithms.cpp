@@ -115,7 +115,9 @@ void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
     const Vec6 h = m.inertia(i) * d.v[i];
     d.pA[i] = cross_force(d.v[i], h) - d.fext[i];
   }
-  // Articulated inertia and bias handed from body i + 1 to body i along a chain.
+  // Articulated inertia and bias handed from body i + 1 to body i along a chain. The sweep
+  // works in place on d.IA[i], d.pA[i] (written in the loop above, long before) and avoids
+  // whole-matrix temporaries, whose copies stall on store-to-load forwarding.
   Mat6 carry_I = Mat6::Zero();
   Vec6 carry_p = Vec6::Zero();
   bool carry = false;
@@ -125,16 +127,15 @@ void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
     const int iv = m.idx_v(i);
     int ns = 0;
     const int* cols = Model::subspace_columns(t, ns);
-    Mat6 IA = d.IA[i];
-    Vec6 pA = d.pA[i];
+    Mat6& IA = d.IA[i];
+    Vec6& pA = d.pA[i];
     if (carry) {
       IA += carry_I;
       pA += carry_p;
       carry = false;
     }
-    Mat6 Ia;
-    Vec6 pa;
     const bool pass_up = lam >= 0;
+    // After this block IA, pA hold Ia = IA − U D⁻¹ Uᵀ and pa = pA + Ia c + U D⁻¹ u.
     if (ns == 1) {
       const int k = cols[0];
       const Vec6 U = IA.col(k);
@@ -144,11 +145,9 @@ void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
       d.Dinv[i](0, 0) = Dinv;
       d.u[i](0) = u;
       if (pass_up) {
-        Ia = IA;
-        Ia.noalias() -= (U * Dinv) * U.transpose();
-        pa = pA;
-        pa.noalias() += Ia * d.c[i];
-        pa += U * (Dinv * u);
+        IA.noalias() -= (U * Dinv) * U.transpose();
+        pA.noalias() += IA * d.c[i];
+        pA += U * (Dinv * u);
       }
     } else if (ns > 1) {
       Mat6& U = d.U[i];
@@ -161,30 +160,27 @@ void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
       if (pass_up) {
         Mat6 UD = Mat6::Zero();
         UD.leftCols(ns).noalias() = U.leftCols(ns) * d.Dinv[i].topLeftCorner(ns, ns);
-        Ia = IA;
-        Ia.noalias() -= UD.leftCols(ns) * U.leftCols(ns).transpose();
-        pa = pA;
-        pa.noalias() += Ia * d.c[i];
-        pa.noalias() += UD.leftCols(ns) * d.u[i].head(ns);
+        IA.noalias() -= UD.leftCols(ns) * U.leftCols(ns).transpose();
+        pA.noalias() += IA * d.c[i];
+        pA.noalias() += UD.leftCols(ns) * d.u[i].head(ns);
       }
     } else if (pass_up) {  // fixed joint: the whole articulated body passes to the parent
-      Ia = IA;
-      pa = pA;
-      pa.noalias() += IA * d.c[i];
+      pA.noalias() += IA * d.c[i];
     }
     if (pass_up) {
+      const Transform& X = d.X[i];
       if (lam == i - 1 && m.single_child_next(lam)) {
         if (t == JointType::revolute && m.tree_translation_only(i)) {
           // X.E = Rz(θ)ᵀ here, so (cos θ, sin θ) = (E00, E01).
-          carry_I = transform_inertia_revolute(d.X[i].E(0, 0), d.X[i].E(0, 1), d.X[i].r, Ia);
+          transform_inertia_revolute(X.E(0, 0), X.E(0, 1), X.r, IA, carry_I);
         } else {
-          carry_I = transform_inertia_to_parent(d.X[i], Ia);
+          carry_I = transform_inertia_to_parent(X, IA);
         }
-        carry_p = d.X[i].inverse_force(pa);
+        carry_p = X.inverse_force(pA);
         carry = true;
       } else {
-        d.IA[lam] += transform_inertia_to_parent(d.X[i], Ia);
-        d.pA[lam] += d.X[i].inverse_force(pa);
+        d.IA[lam] += transform_inertia_to_parent(X, IA);
+        d.pA[lam] += X.inverse_force(pA);
       }
     }
   }

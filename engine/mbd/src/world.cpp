@@ -6,10 +6,6 @@ namespace scn::mbd {
 
 // ---- ForceAccumulator ----
 
-void ForceAccumulator::add_internal_wrench(BodyRef b, const Vec6& f) {
-  if (b.is_ground()) return;
-  world_->data_[b.multibody]->fext[b.body] += f;
-}
 
 void ForceAccumulator::add_force_at_world_point(BodyRef b, const Vec3& F, const Vec3& p) {
   if (b.is_ground()) return;

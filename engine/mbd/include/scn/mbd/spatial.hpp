@@ -146,7 +146,7 @@ inline Mat6 transform_inertia_to_parent(const Transform& X, const Mat6& M) {
 }
 
 /// Rz(a) N Rz(a)ᵀ for a 3×3 block, with c = cos a, s = sin a (only rows/columns 0, 1 mix).
-inline Mat3 rotate_about_z(const Mat3& N, double c, double s) {
+[[gnu::always_inline]] inline Mat3 rotate_about_z(const Mat3& N, double c, double s) {
   Mat3 P;
   P.row(0) = c * N.row(0) - s * N.row(1);
   P.row(1) = s * N.row(0) + c * N.row(1);
@@ -160,8 +160,9 @@ inline Mat3 rotate_about_z(const Mat3& N, double c, double s) {
 
 /// Xᵀ M X for X = X_J ∘ X_T with X_J a rotation by angle a about z (E_J = Rz(a)ᵀ) and X_T a
 /// pure translation r (E_T = 1): the revolute-joint case of transform_inertia_to_parent,
-/// rotating each block about z instead of by a full 3×3 rotation.
-inline Mat6 transform_inertia_revolute(double c, double s, const Vec3& r, const Mat6& M) {
+/// rotating each block about z instead of by a full 3×3 rotation. Writes into out (≠ M).
+inline void transform_inertia_revolute(double c, double s, const Vec3& r, const Mat6& M,
+                                                             Mat6& out) {
   const Mat3 A = rotate_about_z(M.topLeftCorner<3, 3>(), c, s);
   const Mat3 B = rotate_about_z(M.topRightCorner<3, 3>(), c, s);
   const Mat3 C = rotate_about_z(M.bottomRightCorner<3, 3>(), c, s);
@@ -170,12 +171,10 @@ inline Mat6 transform_inertia_revolute(double c, double s, const Vec3& r, const 
   Mat3 TL;
   for (int i = 0; i < 3; ++i) TL.row(i) = A.row(i) - B.row(i).cross(r.transpose());
   for (int j = 0; j < 3; ++j) TL.col(j) += r.cross(T.row(j).transpose());
-  Mat6 out;
   out.topLeftCorner<3, 3>() = TL;
   out.topRightCorner<3, 3>() = T;
   out.bottomLeftCorner<3, 3>() = T.transpose();
   out.bottomRightCorner<3, 3>() = C;
-  return out;
 }
 
 /// Rotation about z by angle a (rad), active: maps child coordinates to parent coordinates.

@@ -173,4 +173,9 @@ class World final {
   double t_ = 0.0;
 };
 
+inline void ForceAccumulator::add_internal_wrench(BodyRef b, const Vec6& f) {
+  if (b.is_ground()) return;
+  world_->data_[b.multibody]->fext[b.body] += f;
+}
+
 }  // namespace scn::mbd
