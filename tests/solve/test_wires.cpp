@@ -132,3 +132,37 @@ TEST(Wire, RejectsBadParameters) {
   p.parts = 0;
   EXPECT_THROW(Wire("W", f.world, BodyRef::ground(), Vec3::Zero(), {0, 0}, Vec3::Zero(), p), std::invalid_argument);
 }
+
+namespace {
+// Applies a constant force at a body point, in world or body axes.
+class PointForce final : public ForceElement {
+ public:
+  PointForce(BodyRef b, Vec3 F, Vec3 p, bool body_axes) : ForceElement("push"), b_(b), F_(F), p_(p), body_(body_axes) {}
+
+ private:
+  void do_apply(const World&, double, ForceAccumulator& acc) override {
+    if (body_) acc.add_body_force_at_body_point(b_, F_, p_);
+    else acc.add_force_at_body_point(b_, F_, p_);
+  }
+  BodyRef b_;
+  Vec3 F_, p_;
+  bool body_;
+};
+}  // namespace
+
+TEST(ForceElements, BodyAndWorldAxesAgreeWhenRotated) {
+  // A free body yawed by 90°: a body-axes force along x equals a world-axes force along y.
+  for (bool body_axes : {true, false}) {
+    WorldFixture f(block_spec(), false);
+    const Vec3 F = body_axes ? Vec3(100.0, 0.0, 0.0) : Vec3(0.0, 100.0, 0.0);
+    f.world.add_force(std::make_unique<PointForce>(f.world.body("block", "block"), F, Vec3(0.0, 0.0, 1.0), body_axes));
+    VectorXd x = f.world.initial_state();
+    x.segment<4>(3) << std::cos(M_PI / 4), 0.0, 0.0, std::sin(M_PI / 4);  // yaw 90°
+    VectorXd qdd(6);
+    f.world.accelerations(0.0, x, qdd);
+    // The body is at rest, so the body-frame origin acceleration is the classical one.
+    const Vec3 a_world = f.world.body_rotation(f.world.body("block", "block")) * qdd.tail<3>();
+    EXPECT_LT((a_world - Vec3(0.0, 100.0 / kMass, 0.0)).norm(), 1e-12) << body_axes;
+    EXPECT_NEAR(f.world.body_euler_angles(f.world.body("block", "block")).z(), M_PI / 2, 1e-12);
+  }
+}

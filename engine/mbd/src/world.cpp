@@ -28,6 +28,16 @@ void ForceAccumulator::add_force_at_body_point(BodyRef b, const Vec3& F, const V
   world_->data_[b.multibody]->fext[b.body] += f;
 }
 
+void ForceAccumulator::add_body_force_at_body_point(BodyRef b, const Vec3& F_body, const Vec3& p_user) {
+  if (b.is_ground()) return;
+  const Model& m = *world_->models_[b.multibody];
+  const Vec3 x = m.to_internal(b.body, p_user);
+  Vec6 f;
+  f.tail<3>() = m.internal_in_user(b.body).rotation.transpose() * F_body;
+  f.head<3>() = x.cross(f.tail<3>());
+  world_->data_[b.multibody]->fext[b.body] += f;
+}
+
 void ForceAccumulator::add_world_torque(BodyRef b, const Vec3& n) {
   if (b.is_ground()) return;
   Vec6 f = Vec6::Zero();

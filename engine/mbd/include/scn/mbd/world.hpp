@@ -37,6 +37,8 @@ class ForceAccumulator final {
   void add_force_at_world_point(BodyRef b, const Vec3& F, const Vec3& p);
   /// Force F (N, world axes) applied at a point given in the body's user frame.
   void add_force_at_body_point(BodyRef b, const Vec3& F, const Vec3& p_user);
+  /// Force F (N, in the body's user-frame axes) applied at a point of the body's user frame.
+  void add_body_force_at_body_point(BodyRef b, const Vec3& F_body, const Vec3& p_user);
   /// Couple (N·m, world axes) on a body.
   void add_world_torque(BodyRef b, const Vec3& n);
   /// Spatial force [n; f] in the body's internal frame about its origin (for force elements
