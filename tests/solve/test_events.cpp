@@ -205,3 +205,26 @@ TEST(Events, JointHelpersIndexTheState) {
   EXPECT_EQ(f.world.joint_position(0, 1), 0.25);
   EXPECT_EQ(f.world.joint_velocity(0, 2), -1.5);
 }
+
+TEST(World, JointDampingAndInputsEnterAsGeneralizedForces) {
+  MultibodySpec s = chain_spec(3);
+  s.joints[1].damping = 2.5;
+  WorldFixture f(s, false);
+  VectorXd x = f.world.initial_state();
+  x.head(3) << 0.1, -0.4, 0.7;
+  x.tail(3) << 0.3, 1.2, -0.8;
+  f.world.set_joint_input(0, 2, 0, 4.0);
+  VectorXd qdd(3);
+  f.world.accelerations(0.0, x, qdd);
+  Data d(f.world.model(0));
+  VectorXd tau(3);
+  tau << 0.0, -2.5 * 1.2, 4.0;
+  aba(f.world.model(0), d, x.head(3), x.tail(3), tau);
+  EXPECT_LT((qdd - d.qdd).norm(), 1e-12);
+  // Second-order view: M q̈ + F = 0.
+  Eigen::MatrixXd M(3, 3);
+  VectorXd F(3);
+  f.world.mass_matrix(x.head(3), M);
+  f.world.generalized_forces(0.0, x.head(3), x.tail(3), F);
+  EXPECT_LT((M * qdd + F).norm(), 1e-10);
+}

@@ -67,6 +67,9 @@ int World::add_multibody(const Model& model) {
   tau_ = VecX::Zero(nv_);
   q_ = initial_state().head(nq_);
   v_ = VecX::Zero(nv_);
+  damping_.conservativeResize(nv_);
+  for (int i = 0; i < model.num_bodies(); ++i)
+    damping_.segment(v_off_.back() + model.idx_v(i), model.joint_nv(i)).setConstant(model.joint_damping(i));
   return static_cast<int>(models_.size()) - 1;
 }
 
@@ -129,15 +132,9 @@ void World::evaluate_forces(double t, ConstVecRef x) {
     Data& d = *data_[k];
     forward_kinematics(m, d, x.segment(q_off_[k], m.nq()), x.segment(nq_ + v_off_[k], m.nv()));
     for (auto& f : d.fext) f.setZero();
-    // Inputs and joint damping τ = τ_in − b·v.
-    for (int i = 0; i < m.num_bodies(); ++i) {
-      const double b = m.joint_damping(i);
-      for (int j = 0; j < m.joint_nv(i); ++j) {
-        const int iv = v_off_[k] + m.idx_v(i) + j;
-        tau_(iv) = tau_input_(iv) - b * x(nq_ + iv);
-      }
-    }
   }
+  // Inputs and joint damping τ = τ_in − b·v.
+  tau_ = tau_input_ - damping_.cwiseProduct(v_);
   for (auto& f : forces_) f->apply(*this, t, acc_);
 }
 
@@ -181,12 +178,8 @@ void World::generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F)
     Data& d = *data_[k];
     forward_kinematics(m, d, q.segment(q_off_[k], m.nq()), v.segment(v_off_[k], m.nv()));
     for (auto& f : d.fext) f.setZero();
-    for (int i = 0; i < m.num_bodies(); ++i)
-      for (int j = 0; j < m.joint_nv(i); ++j) {
-        const int iv = v_off_[k] + m.idx_v(i) + j;
-        tau_(iv) = tau_input_(iv) - m.joint_damping(i) * v(iv);
-      }
   }
+  tau_ = tau_input_ - damping_.cwiseProduct(v_);
   for (auto& f : forces_) f->apply(*this, t, acc_);
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];

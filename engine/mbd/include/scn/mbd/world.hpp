@@ -171,6 +171,7 @@ class World final {
   VecX tau_input_;   ///< joint inputs, size nv
   VecX tau_;         ///< inputs + damping + element joint forces, size nv
   VecX q_, v_;       ///< last evaluated state
+  VecX damping_;     ///< joint damping per velocity coordinate
   ForceAccumulator acc_;
   double t_ = 0.0;
 };
