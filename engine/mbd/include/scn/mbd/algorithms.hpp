@@ -31,9 +31,9 @@ struct Data final {
 /// Joint transforms, body poses and velocities: (q, v) => (X, R, p, v, c). c_i = v_i × v_J.
 void forward_kinematics(const Model& m, Data& d, ConstVecRef q, ConstVecRef v);
 
-/// Articulated-body forward dynamics, O(n): M(q) q̈ = τ − C(q, v) + Σ Jᵀ fext.
-/// fext[i]: external spatial force on body i in its internal frame (N·m, N); d.fext is used
-/// when the argument is omitted. Result in d.qdd and d.a.
+/// Articulated-body forward dynamics, O(n): M(q) q̈ = τ − C(q, v) + Σ Jᵀ fext, with
+/// d.fext[i] the external spatial force on body i in its internal frame (N·m, N), set by the
+/// caller (the World fills it from its force elements). Result in d.qdd and d.a.
 void aba(const Model& m, Data& d, ConstVecRef q, ConstVecRef v, ConstVecRef tau);
 /// Passes 2–3 only, after forward_kinematics with the same (q, v) and d.fext filled.
 void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau);
