@@ -6,10 +6,6 @@ namespace scn::mbd {
 
 // ---- ForceAccumulator ----
 
-void ForceAccumulator::add_internal_wrench(BodyRef b, const Vec6& f) {
-  if (b.is_ground()) return;
-  world_->data_[b.multibody]->fext[b.body] += f;
-}
 
 void ForceAccumulator::add_force_at_world_point(BodyRef b, const Vec3& F, const Vec3& p) {
   if (b.is_ground()) return;
@@ -28,6 +24,16 @@ void ForceAccumulator::add_force_at_body_point(BodyRef b, const Vec3& F, const V
   const Vec3 x = world_->models_[b.multibody]->to_internal(b.body, p_user);
   Vec6 f;
   f.tail<3>() = d.R[b.body].transpose() * F;
+  f.head<3>() = x.cross(f.tail<3>());
+  world_->data_[b.multibody]->fext[b.body] += f;
+}
+
+void ForceAccumulator::add_body_force_at_body_point(BodyRef b, const Vec3& F_body, const Vec3& p_user) {
+  if (b.is_ground()) return;
+  const Model& m = *world_->models_[b.multibody];
+  const Vec3 x = m.to_internal(b.body, p_user);
+  Vec6 f;
+  f.tail<3>() = m.internal_in_user(b.body).rotation.transpose() * F_body;
   f.head<3>() = x.cross(f.tail<3>());
   world_->data_[b.multibody]->fext[b.body] += f;
 }
@@ -61,6 +67,9 @@ int World::add_multibody(const Model& model) {
   tau_ = VecX::Zero(nv_);
   q_ = initial_state().head(nq_);
   v_ = VecX::Zero(nv_);
+  damping_.conservativeResize(nv_);
+  for (int i = 0; i < model.num_bodies(); ++i)
+    damping_.segment(v_off_.back() + model.idx_v(i), model.joint_nv(i)).setConstant(model.joint_damping(i));
   return static_cast<int>(models_.size()) - 1;
 }
 
@@ -123,15 +132,9 @@ void World::evaluate_forces(double t, ConstVecRef x) {
     Data& d = *data_[k];
     forward_kinematics(m, d, x.segment(q_off_[k], m.nq()), x.segment(nq_ + v_off_[k], m.nv()));
     for (auto& f : d.fext) f.setZero();
-    // Inputs and joint damping τ = τ_in − b·v.
-    for (int i = 0; i < m.num_bodies(); ++i) {
-      const double b = m.joint_damping(i);
-      for (int j = 0; j < m.joint_nv(i); ++j) {
-        const int iv = v_off_[k] + m.idx_v(i) + j;
-        tau_(iv) = tau_input_(iv) - b * x(nq_ + iv);
-      }
-    }
   }
+  // Inputs and joint damping τ = τ_in − b·v.
+  tau_ = tau_input_ - damping_.cwiseProduct(v_);
   for (auto& f : forces_) f->apply(*this, t, acc_);
 }
 
@@ -175,12 +178,8 @@ void World::generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F)
     Data& d = *data_[k];
     forward_kinematics(m, d, q.segment(q_off_[k], m.nq()), v.segment(v_off_[k], m.nv()));
     for (auto& f : d.fext) f.setZero();
-    for (int i = 0; i < m.num_bodies(); ++i)
-      for (int j = 0; j < m.joint_nv(i); ++j) {
-        const int iv = v_off_[k] + m.idx_v(i) + j;
-        tau_(iv) = tau_input_(iv) - m.joint_damping(i) * v(iv);
-      }
   }
+  tau_ = tau_input_ - damping_.cwiseProduct(v_);
   for (auto& f : forces_) f->apply(*this, t, acc_);
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];
