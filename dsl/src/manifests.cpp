@@ -79,9 +79,10 @@ ManifestRegistry builtin_manifests() {
   joint.description = "drives a joint coordinate at a rate through a PID controller";
   joint.settings = {
       quantity("rate", d::time.pow(-1), true, true, {}, "coordinate rate setpoint"),
-      min_zero(quantity("kp", d::none, false, false, 1.0, "PID gain scale")),
-      min_zero(quantity("ki", d::none, false, false, 0.0, "PID gain scale")),
-      min_zero(quantity("kd", d::none, false, false, 0.0, "PID gain scale")),
+      // The same defaults as the shipped `joint` plug-in (plugins/actors/joint.cpp).
+      min_zero(quantity("kp", d::none, false, false, 1.0, "proportional gain, times M·ω²")),
+      min_zero(quantity("ki", d::none, false, false, 0.0, "integral gain, times M·ω³")),
+      min_zero(quantity("kd", d::none, false, false, 2.0, "derivative gain, times M·ω")),
   };
   joint.observables = {
       {"angle", d::angle, false, "revolute joint angle"},

@@ -24,7 +24,7 @@ ActorManifest joint_manifest() {
       quantity("tolerance", d::none).per_coordinate().default_value(1e-3).min(0.0)
           .describe("|position − target| that ends the action"),
       quantity("kp", d::none).default_value(1.0).min(0.0).describe("proportional gain, times M·ω²"),
-      quantity("ki", d::none).default_value(0.5).min(0.0).describe("integral gain, times M·ω³"),
+      quantity("ki", d::none).default_value(0.0).min(0.0).describe("integral gain, times M·ω³ (0: the hold torque taken at engagement carries the static load; an integral loop can be destabilised by a load swinging on a wire)"),
       quantity("kd", d::none).default_value(2.0).min(0.0).describe("derivative gain, times M·ω"),
       quantity("bandwidth", d::time.pow(-1)).default_value(10.0).min(0.0).describe("controller frequency ω"),
       symbol("at_end", {"hold", "release"}).describe("hold the final position (default) or release the joint"),
@@ -61,7 +61,13 @@ class JointBehaviour final : public ActorBehaviour {
     const double t = c.time();
     // Continue from a held reference (no jump, integral kept); otherwise from where it is.
     const double start = pid_.enabled() ? pid_.reference(t) : w.joint_position(mb, j);
-    if (!pid_.enabled()) pid_.reset_integral();
+    if (!pid_.enabled()) {
+      pid_.reset_integral();
+      // The torque that holds the coordinate still here: M q̈ + F = 0 with q̈ = v = 0.
+      mbd::VecX F(w.nv());
+      w.generalized_forces(t, w.q(), mbd::VecX::Zero(w.nv()), F);
+      pid_.set_hold(F(k));
+    }
     double rate = rate_;
     if (target_) rate = *target_ >= start ? std::abs(rate_) : -std::abs(rate_);
     pid_.set_gains(g);

@@ -4,10 +4,12 @@
 //
 //   θ_ref(t) = θ_0 + rate·(t − t_0), clamped at the target when there is one
 //   e = θ_ref − θ,  ė = θ̇_ref − θ̇,  I = Σ e·dt (accumulated by the actor's act())
-//   τ = M̂·(kp·ω²·e + ki·ω³·I + kd·ω·ė)     (N·m or N on the joint's coordinate)
+//   τ = τ_hold + M̂·(kp·ω²·e + ki·ω³·I + kd·ω·ė)     (N·m or N on the joint's coordinate)
+// τ_hold is the static torque that held the coordinate when the drive engaged (bumpless
+// take-over of a loaded joint: a crane arm does not sag and rebound when its drive starts).
 // M̂ is the joint's diagonal entry of the mass matrix when the action begins (kg·m² or kg),
-// ω the controller bandwidth (1/s); kp, ki, kd are dimensionless, so the defaults (1, 0.5, 2, ω = 10/s:
-// a critically damped PD with a slow integral) suit a 1 kg link and a 3500 t block alike.
+// ω the controller bandwidth (1/s); kp, ki, kd are dimensionless, so the defaults (1, 0, 2, ω = 10/s:
+// a critically damped PD on top of the hold torque) suit a 1 kg link and a 3500 t block alike.
 #include <optional>
 #include <string>
 
@@ -18,7 +20,7 @@ namespace scn::plugins {
 class JointPid final : public mbd::ForceElement {
  public:
   struct Gains {
-    double kp = 1.0, ki = 0.5, kd = 2.0;
+    double kp = 1.0, ki = 0.0, kd = 2.0;
     double bandwidth = 10.0;  // ω (1/s)
     double inertia = 1.0;    // M̂
   };
@@ -35,6 +37,7 @@ class JointPid final : public mbd::ForceElement {
   }
   void hold_at(double theta, double t) { drive(theta, 0.0, t, std::nullopt); }
   void reset_integral() { integral_ = 0.0; }
+  void set_hold(double tau) { hold_ = tau; }
   void add_integral(double e_dt) { integral_ += e_dt; }
 
   double reference(double t) const {
@@ -58,7 +61,7 @@ class JointPid final : public mbd::ForceElement {
     const double e = reference(t) - w.joint_position(mb_, joint_);
     const double ed = reference_rate(t) - w.joint_velocity(mb_, joint_);
     const double om = g_.bandwidth;
-    effort_ = g_.inertia * (g_.kp * om * om * e + g_.ki * om * om * om * integral_ + g_.kd * om * ed);
+    effort_ = hold_ + g_.inertia * (g_.kp * om * om * e + g_.ki * om * om * om * integral_ + g_.kd * om * ed);
     acc.add_joint_force(mb_, joint_, 0, effort_);
   }
   int mb_, joint_;
@@ -66,6 +69,7 @@ class JointPid final : public mbd::ForceElement {
   double theta0_ = 0.0, rate_ = 0.0, t0_ = 0.0;
   std::optional<double> target_;
   double integral_ = 0.0;
+  double hold_ = 0.0;
   double effort_ = 0.0;
 };
 

@@ -148,6 +148,7 @@ class WorldHost final : public scenario::ScenarioHost, public plugin::ActorConte
   std::ostringstream csv_, events_;
   std::vector<scenario::ActorPhase> phases_;
   std::uint64_t samples_ = 0;
+  double last_sample_ = -1.0;
   const scenario::Runner* runner_ = nullptr;
   std::function<void(double)> track_;  // wire maxima, after every advance
 };
@@ -856,6 +857,7 @@ scenario::AdvanceOutcome WorldHost::advance(scenario::Time t_end) {
 void WorldHost::record(scenario::Time t) {
   sync_world(t);
   ++samples_;
+  last_sample_ = t;
   if (samples_ == 1) {
     csv_ << "time";
     for (int mb = 0; mb < world_.num_multibodies(); ++mb) {
@@ -967,6 +969,8 @@ RunResult WorldHost::run(const RunOptions& o) {
   }
   if (o.progress) std::fprintf(stderr, "\r%70s\r", "");
   res.end_time = runner.time();
+  // The final state, unless the last sample was taken at the end already.
+  if (samples_ > 0 && integrator_->time() > last_sample_ && res.ok) record(integrator_->time());
   for (const ActionState& a : actions_) res.actions.push_back(a.result);
   const auto& st = integrator_->stats();
   res.integrator_steps = static_cast<std::uint64_t>(st.steps);

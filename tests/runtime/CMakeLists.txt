@@ -1,1 +1,5 @@
+# The runtime's mechanics with small actor kinds defined in the test.
 scn_add_test(test_runtime SOURCES test_runtime.cpp DEPS scn::scn_runtime nlohmann_json::nlohmann_json)
+# The paper's examples with the shipped plug-ins, linked statically.
+scn_add_test(test_examples SOURCES test_examples.cpp
+  DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static nlohmann_json::nlohmann_json)

@@ -1,0 +1,190 @@
+// The paper's examples run end to end with the shipped plug-ins, asserted against the paper:
+// section 5.1 (double compound pendulum) and Table 3 (two-link arm lifting a block).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "scn/dsl/frontend.hpp"
+#include "scn/dsl/manifests.hpp"
+#include "scn/plugin/export.hpp"
+#include "scn/plugin/registry.hpp"
+#include "scn/runtime/simulation.hpp"
+
+SCN_PLUGIN_DECLARE_STATIC(scn_actors);
+SCN_PLUGIN_DECLARE_STATIC(scn_forces);
+
+using namespace scn;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Shipped {
+  plugin::Registry registry;
+  Shipped() {
+    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
+    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
+  }
+  runtime::Factories factories() const {
+    runtime::Factories f;
+    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
+      return registry.create_actor(k, w, t, s);
+    };
+    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
+                     const plugin::Settings& s) { return registry.create_force(k, w, n, t, s); };
+    return f;
+  }
+};
+
+std::string source_dir() {
+  const char* d = std::getenv("SCN_SOURCE_DIR");
+  return d ? d : ".";
+}
+
+struct ExampleRun {
+  dsl::LoadResult loaded;
+  runtime::RunResult result;
+  fs::path out;
+};
+
+ExampleRun run_example(const std::string& name, double record) {
+  Shipped shipped;
+  ExampleRun r;
+  // Settings get their defaults from the plug-ins' manifests, as in `scn run`.
+  dsl::ManifestRegistry manifests;
+  for (const auto& a : shipped.registry.actors()) manifests.add_actor(*a.manifest);
+  for (const auto& f : shipped.registry.forces()) manifests.add_force(*f.manifest);
+  dsl::LoadOptions lo;
+  lo.stdlib_dir = source_dir() + "/stdlib";
+  lo.manifests = &manifests;
+  r.loaded = dsl::load_file(source_dir() + "/examples/" + name, lo);
+  EXPECT_EQ(r.loaded.diagnostics.error_count(), 0u);
+  runtime::Simulation sim(r.loaded.doc, &r.loaded.sources, shipped.factories());
+  runtime::RunOptions o;
+  o.record_interval = record;
+  r.out = fs::temp_directory_path() / ("scn_example_" + name);
+  o.output_dir = r.out.string();
+  r.result = sim.run(o);
+  return r;
+}
+
+const runtime::ActionResult& action(const runtime::RunResult& r, const std::string& id) {
+  auto it = std::find_if(r.actions.begin(), r.actions.end(), [&](const auto& a) { return a.id == id; });
+  if (it == r.actions.end()) throw std::runtime_error("no action " + id);
+  return *it;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Columns of timeseries.csv by name.
+struct Series {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  explicit Series(const fs::path& file) {
+    std::ifstream f(file);
+    std::string line;
+    std::getline(f, line);
+    std::stringstream hs(line);
+    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+    while (std::getline(f, line)) {
+      std::vector<double> v;
+      std::stringstream ls(line);
+      for (std::string c; std::getline(ls, c, ',');) v.push_back(std::atof(c.c_str()));
+      rows.push_back(v);
+    }
+  }
+  std::size_t col(const std::string& n) const {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  }
+};
+
+}  // namespace
+
+TEST(Examples, DoublePendulumSectionFiveOne) {
+  const ExampleRun r = run_example("double_pendulum.scn", 0.05);
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  const auto &a1 = action(r.result, "Actor1"), &a2 = action(r.result, "Actor2"), &a3 = action(r.result, "Actor3");
+  // The paper: actor 2 ends first, then actor 1; actor 3 starts after both and turns joint 0
+  // a further 90°. At 3°/s the kinematic ends are 10 s, 15 s and 45 s.
+  EXPECT_LT(a2.end, a1.end);
+  EXPECT_DOUBLE_EQ(a3.start, a1.end);
+  EXPECT_NEAR(a2.end, 10.0, 0.2);
+  EXPECT_NEAR(a1.end, 15.0, 0.2);
+  EXPECT_NEAR(a3.end - a3.start, 30.0, 0.3);
+  for (const auto& a : r.result.actions) EXPECT_EQ(a.outcome, scenario::ActionOutcome::kDone);
+  // The end condition fires at the located crossing, not at the next 0.1 s poll: the last
+  // sample before Actor1's end is still short of 45°, and the joint is at 45° when it ends.
+  const Series s(r.out / "timeseries.csv");
+  const std::size_t ct = s.col("time"), cq = s.col("Joint0.q");
+  ASSERT_LT(cq, s.names.size());
+  double q_at_end = 0;
+  for (const auto& row : s.rows) {
+    if (row[ct] <= a1.end) q_at_end = row[cq];
+  }
+  EXPECT_LT(q_at_end, 45.0 * M_PI / 180.0 + 1e-6);
+  EXPECT_GT(q_at_end, 45.0 * M_PI / 180.0 - 3.0 * M_PI / 180.0 * 0.05 - 1e-3);  // within one sample
+}
+
+TEST(Examples, TableThreeTwoLinkArm) {
+  const ExampleRun r = run_example("two_link_arm.scn", 10.0);
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  const double m = 60.0;
+  const auto &a1 = action(r.result, "A1"), &a2 = action(r.result, "A2"), &a3 = action(r.result, "A3"),
+             &a4 = action(r.result, "A4"), &a5 = action(r.result, "A5"), &a6 = action(r.result, "A6");
+  for (const auto& a : r.result.actions) EXPECT_EQ(a.outcome, scenario::ActionOutcome::kDone) << a.id;
+  EXPECT_DOUBLE_EQ(a1.start, 0.0);
+  EXPECT_DOUBLE_EQ(a2.start, 0.0);
+  EXPECT_NEAR(a3.start, std::max(a1.end, a2.end) + m, 1e-6);  // A1 & A2, then 1 min
+  EXPECT_NEAR(a4.start, a3.end + m, 1e-6);
+  EXPECT_NEAR(a5.start, a3.end + m, 1e-6);
+  EXPECT_NEAR(a6.start, std::max(a4.end, a5.end) + m, 1e-6);
+  // W1 is the winch's length: 15 m → 10 m at 0.1 m/min takes 50 min; 10 m → 20 m, 100 min.
+  EXPECT_NEAR(a3.end - a3.start, 50 * m, 1e-3);
+  EXPECT_NEAR(a6.end - a6.start, 100 * m, 1e-3);
+
+  // With the block at rest the tension in W1 equals its weight to 1 %: the minute after
+  // hoisting (A3 done, the arm still) and at the very start.
+  const Series s(r.out / "timeseries.csv");
+  const std::size_t ct = s.col("time"), cT = s.col("W1.tension"), cL = s.col("W1.length");
+  ASSERT_LT(cT, s.names.size());
+  const double weight = 50e3 * 9.81;
+  int checked = 0;
+  for (const auto& row : s.rows) {
+    const bool rest = row[ct] == 0.0 || (row[ct] > a3.end + 20 && row[ct] < a4.start - 10);
+    if (!rest) continue;
+    EXPECT_NEAR(row[cT], weight, 0.01 * weight) << "t = " << row[ct];
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+  // W1 reached 10 m, then the block was lowered to 20 m.
+  double min_len = 1e9, last_len = 0;
+  for (const auto& row : s.rows) {
+    min_len = std::min(min_len, row[cL]);
+    last_len = row[cL];
+  }
+  EXPECT_NEAR(min_len, 10.0, 1e-6);
+  EXPECT_NEAR(last_len, 20.0, 1e-6);
+  ASSERT_EQ(r.result.wires.size(), 1u);
+  EXPECT_LT(r.result.wires[0].max_tension, 1.1 * weight);  // a slow lift: no snatch load
+}
+
+TEST(Examples, SameInputSameBytes) {
+  const ExampleRun a = run_example("double_pendulum.scn", 0.1);
+  const std::string first[3] = {slurp(a.out / "timeseries.csv"), slurp(a.out / "events.jsonl"),
+                                slurp(a.out / "summary.json")};
+  const ExampleRun b = run_example("double_pendulum.scn", 0.1);
+  EXPECT_EQ(first[0], slurp(b.out / "timeseries.csv"));
+  EXPECT_EQ(first[1], slurp(b.out / "events.jsonl"));
+  EXPECT_EQ(first[2], slurp(b.out / "summary.json"));
+  EXPECT_FALSE(first[1].empty());
+}
