@@ -5,6 +5,9 @@ function(scn_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                            -Wold-style-cast -Wcast-align -Woverloaded-virtual
                                            -Wnull-dereference -Wimplicit-fallthrough)
+  # GCC 12 reports -Wrestrict for `"x" + std::to_string(n)` at -O3 (GCC bug 105329, a false
+  # positive inside libstdc++); the warning stays on for other compilers.
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   if(SCN_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
