@@ -117,6 +117,7 @@ class WorldHost final : public scenario::ScenarioHost, public plugin::ActorConte
   std::function<double()> observable(const std::string& target, const std::string& name, const dsl::SourceLoc& loc);
   double value(const Expr& e, const ActionState* ctx) const;
   bool truth(const Expr& e, const ActionState* ctx, const Expr* fired) const;
+  bool can_start(std::size_t i, std::vector<char>& visiting) const;
   void collect_relations(const Expr& e, std::vector<const Expr*>& out) const;
   void rearm();
   void sync_world(double t);
@@ -588,6 +589,36 @@ double WorldHost::value(const Expr& e, const ActionState* ctx) const {
 
 // The relation `fired` was just crossed into truth (a located event): it holds, whatever
 // rounding says at the crossing itself.
+// Can action i still start? Its trigger with: time and guard atoms possible, an action atom
+// possible when that action is done, running, or can itself still start.
+bool WorldHost::can_start(std::size_t i, std::vector<char>& visiting) const {
+  if (visiting[i]) return false;  // a cycle of waits: none of them can start
+  visiting[i] = 1;
+  std::function<bool(const dsl::Trigger&)> possible = [&](const dsl::Trigger& t) -> bool {
+    switch (t.kind) {
+      case dsl::Trigger::Kind::time:
+      case dsl::Trigger::Kind::guard: return true;
+      case dsl::Trigger::Kind::action: {
+        std::size_t j = 0;
+        while (j < actions_.size() && actions_[j].ir->id != t.ref) ++j;
+        if (j == actions_.size()) return false;
+        const ActionOutcome o = actions_[j].result.outcome;
+        if (o == ActionOutcome::kDone || o == ActionOutcome::kRunning) return true;
+        if (o == ActionOutcome::kInterrupted) return false;
+        return can_start(j, visiting);
+      }
+      case dsl::Trigger::Kind::all:
+        return std::all_of(t.args.begin(), t.args.end(), [&](const dsl::Trigger& a) { return possible(a); });
+      case dsl::Trigger::Kind::any:
+        return std::any_of(t.args.begin(), t.args.end(), [&](const dsl::Trigger& a) { return possible(a); });
+    }
+    return false;
+  };
+  const bool r = possible(actions_[i].ir->trigger);
+  visiting[i] = 0;
+  return r;
+}
+
 bool WorldHost::truth(const Expr& e, const ActionState* ctx, const Expr* fired) const {
   if (&e == fired) return true;
   auto lhs = [&] { return value(e.args[0], ctx); };
@@ -609,10 +640,17 @@ bool WorldHost::truth(const Expr& e, const ActionState* ctx, const Expr* fired) 
       return (lhs() - rhs()) * dir >= 0.0;
     }
     case Expr::Op::elapsed: return ctx && t_ - ctx->start_time >= e.value;
-    case Expr::Op::all_done:
-      return std::all_of(actions_.begin(), actions_.end(), [](const ActionState& a) {
-        return a.result.outcome == ActionOutcome::kDone || a.result.outcome == ActionOutcome::kInterrupted;
-      });
+    case Expr::Op::all_done: {
+      // Every action that can still start has ended (normally or interrupted).
+      for (std::size_t i = 0; i < actions_.size(); ++i) {
+        const ActionOutcome o = actions_[i].result.outcome;
+        if (o == ActionOutcome::kDone || o == ActionOutcome::kInterrupted) continue;
+        if (o == ActionOutcome::kRunning) return false;
+        std::vector<char> visiting(actions_.size(), 0);
+        if (can_start(i, visiting)) return false;
+      }
+      return true;
+    }
     case Expr::Op::and_: return truth(e.args[0], ctx, fired) && truth(e.args[1], ctx, fired);
     case Expr::Op::or_: return truth(e.args[0], ctx, fired) || truth(e.args[1], ctx, fired);
     case Expr::Op::not_: return !truth(e.args[0], ctx, fired);

@@ -254,3 +254,48 @@ TEST(Scenario, StopFromOutsideEndsTheRun) {
   EXPECT_EQ(host.outcome_[0], ActionOutcome::kRunning);  // the summary says it was running
   EXPECT_TRUE(r.elements().executor->stopped());
 }
+
+TEST(Scenario, EndConditionAlreadyTrueEndsTheActionInTheSameInstant) {
+  std::vector<ToyAction> a = {{"A", at(2.0), 0, 0, 1.0, 0.0}, {"B", after(0), 0, 1, 1.0, 1.0}};
+  ToyHost host(a);
+  Runner r(plan_of(a, 0.5), host);
+  r.start();
+  EXPECT_EQ(r.run(), Runner::End::kAllEnded);
+  EXPECT_DOUBLE_EQ(host.begin_[0], 2.0);
+  EXPECT_DOUBLE_EQ(host.end_[0], 2.0);  // not one Δt later
+  EXPECT_DOUBLE_EQ(host.begin_[1], 2.0);
+  EXPECT_EQ(host.acts, 2);  // B polled twice in its 1 s (Δt = 0.5), A never
+}
+
+TEST(Scenario, InterruptOfAnActionThatIsNotRunningDoesNothing) {
+  // The guard fires at t = 4 while B is still in its interval (WAIT until 5): B runs anyway.
+  std::vector<ToyAction> a = {{"A", at(0), 0, 0, 1.0, 6.0}, {"B", at(0), 5.0, 1, 1.0, 1.0}};
+  ToyHost host(a);
+  host.guard_level = 4.0;
+  ScenarioPlan plan = plan_of(a, 0.5);
+  plan.guards.push_back(GuardPlan{"g", 0.0, {1}});
+  Runner r(plan, host);
+  r.start();
+  r.run();
+  EXPECT_NEAR(host.guard_time, 4.0, 1e-9);
+  EXPECT_EQ(host.outcome_[1], ActionOutcome::kDone);
+  EXPECT_NEAR(host.begin_[1], 5.0, 1e-9);
+}
+
+TEST(Scenario, GuardReArmsAfterItsConditionWasFalse) {
+  // q0 goes up through 4, down through 4, up through 4 again: the guard fires twice.
+  std::vector<ToyAction> a = {{"Up", at(0), 0, 0, 1.0, 6.0},
+                              {"Down", after(0), 0, 0, -1.0, 2.0},
+                              {"Again", after(1), 0, 0, 1.0, 5.0}};
+  ToyHost host(a);
+  host.guard_level = 4.0;
+  ScenarioPlan plan = plan_of(a, 0.5);
+  plan.guards.push_back(GuardPlan{"g", 0.0, {}});
+  Runner r(plan, host);
+  r.start();
+  r.run();
+  EXPECT_EQ(r.elements().guards[0]->fire_count(), 2);
+  // Up crosses 4 at t = 4; Down (6 → 2, t = 6..10) crosses it falling at t = 8; Again
+  // (2 → 5 from t = 10) crosses it rising at t = 12.
+  EXPECT_NEAR(host.guard_time, 12.0, 1e-9);
+}

@@ -139,15 +139,8 @@ void Actor::delta_ext(Time e) {
       }
       return;
     }
-    case ActorPhase::kWait:
-      if (interrupted) {  // cancelled before it acted
-        phase_ = ActorPhase::kSend;
-        finished_ = false;
-        interrupted_ = true;
-        sigma_ = 0.0;
-      } else {
-        sigma_ -= e;
-      }
+    case ActorPhase::kWait:  // not running yet: an interrupt does nothing
+      sigma_ -= e;
       return;
     case ActorPhase::kAct: {
       if (interrupted) {
@@ -191,7 +184,14 @@ void Actor::delta_int() {
     case ActorPhase::kWait:
       phase_ = ActorPhase::kAct;
       host_.actor_begin(index_, t);
-      sigma_ = plan_.dt;
+      // An end condition that already holds when the action starts ends it in this instant.
+      finished_ = host_.actor_check(index_, t);
+      if (finished_) {
+        phase_ = ActorPhase::kCheck;
+        sigma_ = 0.0;
+      } else {
+        sigma_ = plan_.dt;
+      }
       return;
     case ActorPhase::kAct:
       host_.actor_act(index_, t, plan_.dt);
@@ -381,12 +381,16 @@ Guard::Guard(std::int32_t index, const GuardPlan& plan, ScenarioHost& host)
 
 void Guard::delta_ext(Time e) {
   const Time t = last_time() + e;
-  if (fired_) return;
   bool rising = false;
   bool falling = false;
   for (const EventHit& h : event.values()) {
     if (h.owner != EventHit::Owner::kGuard || h.index != index_) continue;
     (h.rising ? rising : falling) = true;
+  }
+  if (fired_) {  // re-armed only once the condition has been false
+    if (falling) fired_ = false;
+    sigma_ = kInfinity;
+    return;
   }
   if (!arm.empty() && !holding_ && host_.guard_holds(index_, t)) rising = true;
   if (rising && !holding_) {
@@ -403,6 +407,7 @@ void Guard::delta_ext(Time e) {
 void Guard::delta_int() {
   fired_ = true;
   holding_ = false;
+  ++fire_count_;
   host_.guard_fired(index_, next_time());
   sigma_ = kInfinity;
 }

@@ -201,14 +201,15 @@ class Integrator final : public devs::Atomic {
 };
 
 /// ARMED → (condition holds) HOLDING → (hold elapsed) FIRED; HOLDING → ARMED when the
-/// condition stops holding. Fires once.
+/// condition stops holding; FIRED → ARMED once it has been false, so it can fire again.
 class Guard final : public devs::Atomic {
  public:
   Guard(std::int32_t index, const GuardPlan& plan, ScenarioHost& host);
   devs::InPort<EventHit>& event;
   devs::InPort<Signal>& arm;  // Executor.start: evaluate the condition at the start
   devs::OutPort<Signal>& fired;
-  [[nodiscard]] bool has_fired() const noexcept { return fired_; }
+  [[nodiscard]] bool has_fired() const noexcept { return fire_count_ > 0; }
+  [[nodiscard]] int fire_count() const noexcept { return fire_count_; }
 
  private:
   void delta_int() override;
@@ -219,7 +220,8 @@ class Guard final : public devs::Atomic {
   GuardPlan plan_;
   ScenarioHost& host_;
   bool holding_ = false;
-  bool fired_ = false;
+  bool fired_ = false;  // fired, and its condition has not been false since
+  int fire_count_ = 0;
   Time sigma_ = devs::kInfinity;
 };
 
