@@ -12,10 +12,11 @@
 #include <string>
 
 #include <scn/mbd/world.hpp>
+#include <scn/plugin/api.hpp>
 
 namespace scn::plugins {
 
-class JointPid final : public mbd::ForceElement {
+class JointPid final : public mbd::ForceElement, public plugin::ObservableSource {
  public:
   struct Gains {
     double kp = 1.0, ki = 0.5, kd = 2.0;
@@ -50,6 +51,10 @@ class JointPid final : public mbd::ForceElement {
   }
   std::optional<double> target() const { return target_; }
   double effort() const { return effort_; }
+  std::optional<double> observable(std::string_view name) const override {
+    if (name == "torque") return effort_;
+    return std::nullopt;
+  }
   int multibody() const { return mb_; }
   int joint() const { return joint_; }
 

@@ -21,7 +21,7 @@ namespace {
 using namespace plugin;
 namespace d = plugin::dim;
 
-class Contact final : public mbd::ForceElement {
+class Contact final : public mbd::ForceElement, public ObservableSource {
  public:
   struct Params {
     double k = 0, c = 0, mu = 0, v_slip = 0.01, height = 0;
@@ -31,6 +31,10 @@ class Contact final : public mbd::ForceElement {
       : ForceElement(std::move(name)), body_(body), points_(std::move(points)), support_(support), top_(top), p_(p) {}
   /// Σ F_n of the last evaluation (N).
   double normal_force() const { return fn_total_; }
+  std::optional<double> observable(std::string_view name) const override {
+    if (name == "contact_force") return fn_total_;
+    return std::nullopt;
+  }
 
  private:
   void do_apply(const mbd::World& w, double, mbd::ForceAccumulator& acc) override {

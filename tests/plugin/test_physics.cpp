@@ -149,6 +149,11 @@ TEST(ContactModule, PointRestsAtPenetrationWeightOverStiffness) {
   EXPECT_NEAR(-x(0), m * g0 / k, 1e-9);
   const auto& c = plugin::unwrap(w.force("C"));
   EXPECT_NE(&c, &w.force("C"));
+  w.update(2.0, x);
+  ASSERT_TRUE(plugin::observable(w.force("C"), "contact_force").has_value());
+  EXPECT_NEAR(*plugin::observable(w.force("C"), "contact_force"), m * g0, 1e-6);
+  EXPECT_FALSE(plugin::observable(w.force("C"), "nonsense").has_value());
+  EXPECT_FALSE(plugin::observable(w.force("G"), "contact_force").has_value());
 }
 
 TEST(ContactModule, BoxRestsOnFourCorners) {
@@ -274,6 +279,10 @@ TEST(JointActor, ReachesItsTargetAndHoldsIt) {
   d.integ->advance(d.c.t + 5.0);
   w.update(d.integ->time(), d.integ->state());
   EXPECT_NEAR(w.joint_position(0, 0), 0.5, 2e-3);
+  // The PID's effort balances gravity: m·g·d·cos θ about the pivot (θ from the horizontal).
+  const auto torque = plugin::observable(w.force("joint_pid:J1"), "torque");
+  ASSERT_TRUE(torque.has_value());
+  EXPECT_NEAR(std::abs(*torque), 10.0 * g0 * 1.0 * std::cos(w.joint_position(0, 0)), 0.5);
 }
 
 TEST(JointActor, TracksAVelocitySetpoint) {

@@ -331,4 +331,9 @@ const mbd::ForceElement& unwrap(const mbd::ForceElement& element) {
   return element;
 }
 
+std::optional<double> observable(const mbd::ForceElement& element, std::string_view name) {
+  if (const auto* src = dynamic_cast<const ObservableSource*>(&unwrap(element))) return src->observable(name);
+  return std::nullopt;
+}
+
 }  // namespace scn::plugin

@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -129,6 +130,17 @@ class ForceModuleKind {
   [[nodiscard]] virtual std::unique_ptr<mbd::ForceElement> create(const mbd::World& world, const std::string& instance,
                                                                   const Target& target,
                                                                   const Settings& settings) const = 0;
+};
+
+/// Implemented (as a second base) by force elements that report values a scenario can observe:
+/// the contact module's `contact_force`, the joint actor's PID `torque`. The runtime reads
+/// them with plugin::observable(element, name) (registry.hpp), which sees through the host's
+/// wrapper.
+class ObservableSource {
+ public:
+  virtual ~ObservableSource() = default;
+  /// Value at the last evaluation (SI), or nullopt for a name the element does not report.
+  [[nodiscard]] virtual std::optional<double> observable(std::string_view name) const = 0;
 };
 
 }  // namespace scn::plugin

@@ -113,4 +113,8 @@ class Registry final {
 mbd::ForceElement& unwrap(mbd::ForceElement& element);
 const mbd::ForceElement& unwrap(const mbd::ForceElement& element);
 
+/// An observable of a force element that implements ObservableSource (after unwrap); nullopt
+/// when it does not report that name.
+std::optional<double> observable(const mbd::ForceElement& element, std::string_view name);
+
 }  // namespace scn::plugin
