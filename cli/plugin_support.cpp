@@ -20,6 +20,11 @@ std::unique_ptr<LoadedPlugins> load_plugins(const std::vector<std::string>& plug
   std::vector<std::filesystem::path> extra(plugin_path.begin(), plugin_path.end());
   p->search_path = plugin::search_path(extra);
   p->report = plugin::load_plugins(p->registry, p->search_path);
+  for (const auto& d : extra) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(d, ec))
+      p->report.warnings.push_back("--plugin-path '" + d.string() + "' is not a folder");
+  }
   p->manifests = manifests_of(p->registry);
   return p;
 }

@@ -41,8 +41,8 @@ class Contact final : public mbd::ForceElement, public ObservableSource {
     fn_total_ = 0.0;
     const mbd::Mat3 R = w.body_rotation(support_);
     const mbd::Vec3 n = support_.is_ground() ? mbd::Vec3::UnitZ() : mbd::Vec3(R.col(2));
-    const mbd::Vec3 o = w.point_position(support_, mbd::Vec3(0.0, 0.0, top_ + p_.height));
-    const mbd::Vec3 origin = support_.is_ground() ? mbd::Vec3(0.0, 0.0, p_.height) : o;
+    // A point of the plane: the support's top face (the ground's z = height).
+    const mbd::Vec3 origin = w.point_position(support_, mbd::Vec3(0.0, 0.0, top_ + p_.height));
     for (const mbd::Vec3& pu : points_) {
       const mbd::Vec3 p = w.point_position(body_, pu);
       const double depth = (origin - p).dot(n);

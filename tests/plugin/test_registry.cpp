@@ -305,6 +305,21 @@ TEST(PluginCli, ListsKindsFromTheBuildTreeNextToTheExecutable) {
   EXPECT_THAT(text, HasSubstr("rate"));
 }
 
+TEST(PluginCli, LintUsesThePluginManifests) {
+  // `target` and `bandwidth` exist only in the joint plug-in's manifest.
+  const fs::path f = fs::temp_directory_path() / "scn_plugin_lint.scn";
+  std::ofstream(f) << "body Base { fixed = true }\n"
+                      "body Arm { mass = 1 t  shape = box(10 m, 1 m, 1 m) }\n"
+                      "joint J1 { kind = revolute  parent = Base  child = Arm  axis = [0, 1, 0] }\n"
+                      "action A1 { start at 0 s  do joint J1 rate = 1 deg/s  target = 20 deg  bandwidth = 4 Hz"
+                      "  until J1.angle reaches 20 deg }\n"
+                      "stop when all done\n";
+  int status = 0;
+  const std::string out = run(std::string(SCN_CLI_PATH) + " lint " + f.string() + " 2>&1", status);
+  EXPECT_EQ(status, 0) << out;
+  fs::remove(f);
+}
+
 TEST(PluginCli, ReportsABrokenPluginAndExitsOne) {
   int status = 0;
   const std::string out = run(std::string(SCN_CLI_PATH) + " plugins --plugin-path " +
