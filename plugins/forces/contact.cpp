@@ -21,7 +21,7 @@ namespace {
 using namespace plugin;
 namespace d = plugin::dim;
 
-class Contact final : public mbd::ForceElement {
+class Contact final : public mbd::ForceElement, public ObservableSource {
  public:
   struct Params {
     double k = 0, c = 0, mu = 0, v_slip = 0.01, height = 0;
@@ -31,14 +31,18 @@ class Contact final : public mbd::ForceElement {
       : ForceElement(std::move(name)), body_(body), points_(std::move(points)), support_(support), top_(top), p_(p) {}
   /// Σ F_n of the last evaluation (N).
   double normal_force() const { return fn_total_; }
+  std::optional<double> observable(std::string_view name) const override {
+    if (name == "contact_force") return fn_total_;
+    return std::nullopt;
+  }
 
  private:
   void do_apply(const mbd::World& w, double, mbd::ForceAccumulator& acc) override {
     fn_total_ = 0.0;
     const mbd::Mat3 R = w.body_rotation(support_);
     const mbd::Vec3 n = support_.is_ground() ? mbd::Vec3::UnitZ() : mbd::Vec3(R.col(2));
-    const mbd::Vec3 o = w.point_position(support_, mbd::Vec3(0.0, 0.0, top_ + p_.height));
-    const mbd::Vec3 origin = support_.is_ground() ? mbd::Vec3(0.0, 0.0, p_.height) : o;
+    // A point of the plane: the support's top face (the ground's z = height).
+    const mbd::Vec3 origin = w.point_position(support_, mbd::Vec3(0.0, 0.0, top_ + p_.height));
     for (const mbd::Vec3& pu : points_) {
       const mbd::Vec3 p = w.point_position(body_, pu);
       const double depth = (origin - p).dot(n);
