@@ -81,7 +81,7 @@ ManifestRegistry builtin_manifests() {
       quantity("rate", d::time.pow(-1), true, true, {}, "coordinate rate setpoint"),
       // The same defaults as the shipped `joint` plug-in (plugins/actors/joint.cpp).
       min_zero(quantity("kp", d::none, false, false, 1.0, "proportional gain, times M·ω²")),
-      min_zero(quantity("ki", d::none, false, false, 0.0, "integral gain, times M·ω³")),
+      min_zero(quantity("ki", d::none, false, false, 0.5, "integral gain, times M·ω³")),
       min_zero(quantity("kd", d::none, false, false, 2.0, "derivative gain, times M·ω")),
   };
   joint.observables = {

@@ -24,7 +24,7 @@ ActorManifest joint_manifest() {
       quantity("tolerance", d::none).per_coordinate().default_value(1e-3).min(0.0)
           .describe("|position − target| that ends the action"),
       quantity("kp", d::none).default_value(1.0).min(0.0).describe("proportional gain, times M·ω²"),
-      quantity("ki", d::none).default_value(0.0).min(0.0).describe("integral gain, times M·ω³ (0: the hold torque taken at engagement carries the static load; an integral loop can be destabilised by a load swinging on a wire)"),
+      quantity("ki", d::none).default_value(0.5).min(0.0).describe("integral gain, times M·ω³ (set 0 for a joint whose load swings on a wire: the hold torque taken at engagement carries the static load, and an integral loop can go unstable)"),
       quantity("kd", d::none).default_value(2.0).min(0.0).describe("derivative gain, times M·ω"),
       quantity("bandwidth", d::time.pow(-1)).default_value(10.0).min(0.0).describe("controller frequency ω"),
       symbol("at_end", {"hold", "release"}).describe("hold the final position (default) or release the joint"),

@@ -8,8 +8,9 @@
 // τ_hold is the static torque that held the coordinate when the drive engaged (bumpless
 // take-over of a loaded joint: a crane arm does not sag and rebound when its drive starts).
 // M̂ is the joint's diagonal entry of the mass matrix when the action begins (kg·m² or kg),
-// ω the controller bandwidth (1/s); kp, ki, kd are dimensionless, so the defaults (1, 0, 2, ω = 10/s:
-// a critically damped PD on top of the hold torque) suit a 1 kg link and a 3500 t block alike.
+// ω the controller bandwidth (1/s); kp, ki, kd are dimensionless, so the defaults (1, 0.5, 2, ω = 10/s:
+// a critically damped PD with a slow integral, on top of the hold torque) suit a 1 kg link and
+// a 3500 t block alike; a joint carrying a load that swings on a wire wants ki = 0.
 #include <optional>
 #include <string>
 
@@ -21,7 +22,7 @@ namespace scn::plugins {
 class JointPid final : public mbd::ForceElement, public plugin::ObservableSource {
  public:
   struct Gains {
-    double kp = 1.0, ki = 0.0, kd = 2.0;
+    double kp = 1.0, ki = 0.5, kd = 2.0;
     double bandwidth = 10.0;  // ω (1/s)
     double inertia = 1.0;    // M̂
   };

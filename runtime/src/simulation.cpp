@@ -142,7 +142,8 @@ class WorldHost final : public scenario::ScenarioHost, public plugin::ActorConte
   mbd::VecX x0_;
   double t_ = 0.0;
   bool pending_discontinuity_ = false;
-  std::optional<std::size_t> last_hit_;  // index into armed_ of the event that stopped the last advance
+  // The event that stopped the last advance (kept by value: rearm() rebuilds armed_).
+  std::optional<Armed> last_hit_;
   double last_hit_time_ = -1;
 
   // results
@@ -777,9 +778,8 @@ bool WorldHost::actor_check(ActionIndex a, scenario::Time t) {
   sync_world(t);
   ActionState& s = actions_[static_cast<std::size_t>(a)];
   const Expr* fired = nullptr;
-  if (last_hit_ && last_hit_time_ == t && armed_[*last_hit_].owner == EventHit::Owner::kActor &&
-      armed_[*last_hit_].index == a) {
-    fired = armed_[*last_hit_].relation;
+  if (last_hit_ && last_hit_time_ == t && last_hit_->owner == EventHit::Owner::kActor && last_hit_->index == a) {
+    fired = last_hit_->relation;
   }
   bool done = false;
   try {
@@ -813,9 +813,9 @@ bool WorldHost::guard_holds(std::int32_t g, scenario::Time t) {
     rearm();
   }
   const Expr* fired = nullptr;
-  if (last_hit_ && last_hit_time_ == t && armed_[*last_hit_].owner == EventHit::Owner::kGuard &&
-      armed_[*last_hit_].index == g && armed_[*last_hit_].becomes_true) {
-    fired = armed_[*last_hit_].relation;
+  if (last_hit_ && last_hit_time_ == t && last_hit_->owner == EventHit::Owner::kGuard && last_hit_->index == g &&
+      last_hit_->becomes_true) {
+    fired = last_hit_->relation;
   }
   return truth(doc_.scenario.guards[static_cast<std::size_t>(g)].condition, nullptr, fired);
 }
@@ -824,9 +824,7 @@ bool WorldHost::stop_holds(scenario::Time t) {
   if (!doc_.scenario.stop) return false;
   sync_world(t);
   const Expr* fired = nullptr;
-  if (last_hit_ && last_hit_time_ == t && armed_[*last_hit_].owner == EventHit::Owner::kStop) {
-    fired = armed_[*last_hit_].relation;
-  }
+  if (last_hit_ && last_hit_time_ == t && last_hit_->owner == EventHit::Owner::kStop) fired = last_hit_->relation;
   return truth(*doc_.scenario.stop, nullptr, fired);
 }
 
@@ -886,7 +884,7 @@ scenario::AdvanceOutcome WorldHost::advance(scenario::Time t_end) {
   if (r.event_fired()) {
     const Armed& a = armed_[static_cast<std::size_t>(r.event)];
     out.hits.push_back(EventHit{a.owner, a.index, a.becomes_true});
-    last_hit_ = static_cast<std::size_t>(r.event);
+    last_hit_ = a;
     last_hit_time_ = r.t;
   }
   return out;

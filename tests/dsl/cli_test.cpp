@@ -17,7 +17,9 @@ struct CliRun {
 };
 
 CliRun run(const std::string& args) {
-  const std::string out_file = ::testing::TempDir() + "/scn_cli_out.txt";
+  // One file per test: ctest runs the tests of this file in parallel.
+  const std::string out_file = ::testing::TempDir() + "/scn_cli_out_" +
+                               ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   const std::string cmd = std::string(SCN_CLI_PATH) + " " + args + " > " + out_file + " 2>/dev/null";
   const int status = std::system(cmd.c_str());
   std::ifstream in(out_file);
@@ -58,7 +60,8 @@ TEST(Cli, PlanTextJsonDot) {
   const CliRun t = run("plan " + src("examples/double_pendulum.scn"));
   EXPECT_EQ(t.code, 0);
   EXPECT_NE(t.out.find("critical path: Actor1 -> Actor3"), std::string::npos) << t.out;
-  const std::string dot = ::testing::TempDir() + "/scn_plan.dot";
+  const std::string dot = ::testing::TempDir() + "/scn_plan_" +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".dot";
   const CliRun j = run("plan --json --dot " + dot + " " + src("examples/two_link_arm.scn"));
   EXPECT_EQ(j.code, 0);
   const auto json = nlohmann::json::parse(j.out);
