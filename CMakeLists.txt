@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(scn VERSION 0.1.0 LANGUAGES CXX
+project(scn VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Event-based scenario engine for multibody simulation of heavy lifting in shipyards")
 
 set(CMAKE_CXX_STANDARD 20)

@@ -43,6 +43,7 @@ struct RunOptions {
   double record_interval = 0.1;    // --record [s]
   double until = 1e300;            // --until [s]
   bool quiet = false;
+  bool hdf5 = false;               // --hdf5: also write timeseries.h5 (always when large)
   Overrides overrides;
   std::vector<std::string> plugin_path;
 };

@@ -85,6 +85,7 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   ro.record_interval = o.record_interval;
   ro.until = o.until;
   ro.progress = !o.quiet && isatty(STDERR_FILENO);
+  ro.hdf5 = o.hdf5;
   ro.interrupt = &g_interrupted;
   auto previous = std::signal(SIGINT, on_sigint);
   const runtime::RunResult r = sim->run(ro);

@@ -15,6 +15,7 @@
 #include "scn/mbd/forces.hpp"
 #include "scn/solve/integrator.hpp"
 #include "scn/solve/system.hpp"
+#include "hdf5_writer.hpp"
 
 namespace scn::runtime {
 
@@ -151,6 +152,8 @@ class WorldHost final : public scenario::ScenarioHost, public plugin::ActorConte
   std::vector<scenario::ActorPhase> phases_;
   std::uint64_t samples_ = 0;
   double last_sample_ = -1.0;
+  std::vector<std::string> columns_;  // of the time series
+  std::vector<double> values_;        // row-major, for HDF5
   const scenario::Runner* runner_ = nullptr;
   std::function<void(double)> track_;  // wire maxima, after every advance
 };
@@ -894,45 +897,54 @@ void WorldHost::record(scenario::Time t) {
   sync_world(t);
   ++samples_;
   last_sample_ = t;
-  if (samples_ == 1) {
-    csv_ << "time";
-    for (int mb = 0; mb < world_.num_multibodies(); ++mb) {
-      const mbd::Model& m = world_.model(mb);
-      for (int j = 0; j < m.num_bodies(); ++j) {
-        if (m.joint_nq(j) == 1) csv_ << "," << m.joint_name(j) << ".q," << m.joint_name(j) << ".v";
-      }
-      for (int j = 0; j < m.num_bodies(); ++j) {
-        const std::string& b = m.body_name(j);
-        csv_ << "," << b << ".x," << b << ".y," << b << ".z," << b << ".roll," << b << ".pitch," << b << ".yaw";
-      }
-    }
-    for (const auto& [name, w] : wire_list_) {
-      csv_ << "," << name << ".length," << name << ".span," << name << ".tension," << name << ".slack";
-    }
-    for (const ActionState& a : actions_) csv_ << "," << a.ir->id << ".state";
-    csv_ << "\n";
-  }
-  csv_ << fmt(t);
+  const bool header = columns_.empty();
+  auto col = [&](const std::string& name) {
+    if (header) columns_.push_back(name);
+  };
+  std::vector<double>& v = values_;
+  const std::size_t row_start = v.size();
+  col("time");
+  v.push_back(t);
   for (int mb = 0; mb < world_.num_multibodies(); ++mb) {
     const mbd::Model& m = world_.model(mb);
     for (int j = 0; j < m.num_bodies(); ++j) {
-      if (m.joint_nq(j) == 1) csv_ << "," << fmt(world_.joint_position(mb, j)) << "," << fmt(world_.joint_velocity(mb, j));
+      if (m.joint_nq(j) != 1) continue;
+      col(m.joint_name(j) + ".q");
+      col(m.joint_name(j) + ".v");
+      v.push_back(world_.joint_position(mb, j));
+      v.push_back(world_.joint_velocity(mb, j));
     }
     for (int j = 0; j < m.num_bodies(); ++j) {
       const mbd::BodyRef b{mb, j};
       const mbd::Vec3 p = world_.body_position(b);
       const mbd::Vec3 e = world_.body_euler_angles(b);
-      csv_ << "," << fmt(p.x()) << "," << fmt(p.y()) << "," << fmt(p.z()) << "," << fmt(e.x()) << "," << fmt(e.y())
-           << "," << fmt(e.z());
+      for (const char* c : {".x", ".y", ".z", ".roll", ".pitch", ".yaw"}) col(m.body_name(j) + c);
+      v.insert(v.end(), {p.x(), p.y(), p.z(), e.x(), e.y(), e.z()});
     }
   }
   for (const auto& [name, w] : wire_list_) {
-    csv_ << "," << fmt(w->unstretched_length(t)) << "," << fmt(w->length()) << "," << fmt(w->total_tension()) << ","
-         << (w->slack() ? 1 : 0);
+    for (const char* c : {".length", ".span", ".tension", ".slack"}) col(name + c);
+    v.insert(v.end(), {w->unstretched_length(t), w->length(), w->total_tension(), w->slack() ? 1.0 : 0.0});
   }
   for (std::size_t i = 0; i < actions_.size(); ++i) {
+    col(actions_[i].ir->id + ".state");
     const auto* actor = runner_ ? runner_->elements().actors[i] : nullptr;
-    csv_ << "," << (actor ? scenario::to_string(actor->phase()) : "READY");
+    v.push_back(static_cast<double>(actor ? actor->phase() : scenario::ActorPhase::kReady));
+  }
+  // CSV: the same row, actor phases by name.
+  if (header) {
+    for (std::size_t c = 0; c < columns_.size(); ++c) csv_ << (c ? "," : "") << columns_[c];
+    csv_ << "\n";
+  }
+  const std::size_t n_state = actions_.size();
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    const double x = v[row_start + c];
+    csv_ << (c ? "," : "");
+    if (c + n_state >= columns_.size()) {
+      csv_ << scenario::to_string(static_cast<scenario::ActorPhase>(static_cast<int>(x)));
+    } else {
+      csv_ << fmt(x);
+    }
   }
   csv_ << "\n";
 }
@@ -1021,6 +1033,9 @@ RunResult WorldHost::run(const RunOptions& o) {
     fs::create_directories(o.output_dir);
     write_file_atomically((fs::path(o.output_dir) / "timeseries.csv").string(), csv_.str());
     write_file_atomically((fs::path(o.output_dir) / "events.jsonl").string(), events_.str());
+    if (o.hdf5 || values_.size() > o.hdf5_threshold) {
+      write_timeseries_hdf5((fs::path(o.output_dir) / "timeseries.h5").string(), columns_, values_);
+    }
     nlohmann::ordered_json j;
     j["end_reason"] = res.end_reason;
     j["ok"] = res.ok;

@@ -13,6 +13,8 @@
 #include "scn/mbd/forces.hpp"
 #include "scn/runtime/simulation.hpp"
 
+#include <hdf5.h>
+
 using namespace scn;
 namespace fs = std::filesystem;
 
@@ -220,4 +222,46 @@ action Hold { start at 0 s  do normal  until elapsed 10 s }
   EXPECT_EQ(summary["end_reason"], "failed");
   EXPECT_FALSE(summary["ok"].get<bool>());
   EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+}
+
+TEST(Runtime, LargeTimeSeriesAlsoGoesToHdf5) {
+  auto doc = load(source_dir() + "/examples/double_pendulum.scn");
+  runtime::Simulation sim(doc.doc, &doc.sources, test_factories());
+  runtime::RunOptions o;
+  o.record_interval = 0.01;
+  o.hdf5_threshold = 10'000;  // this run records about 4500 rows of 24 values
+  const fs::path out = fs::temp_directory_path() / "scn_test_h5";
+  fs::remove_all(out);
+  o.output_dir = out.string();
+  ASSERT_TRUE(sim.run(o).ok);
+  ASSERT_TRUE(fs::exists(out / "timeseries.h5"));
+  EXPECT_FALSE(fs::exists(out / "timeseries.h5.tmp"));
+
+  // The CSV's rows and columns.
+  std::ifstream csv(out / "timeseries.csv");
+  std::string header, line, last;
+  std::getline(csv, header);
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    last = line;
+  }
+  const std::size_t cols = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+
+  const hid_t f = H5Fopen((out / "timeseries.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, "/timeseries", H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  EXPECT_EQ(dims[0], rows);
+  EXPECT_EQ(dims[1], cols);
+  std::vector<double> v(dims[0] * dims[1]);
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  EXPECT_EQ(v[0], 0.0);
+  EXPECT_NEAR(v[(dims[0] - 1) * dims[1]], std::atof(last.c_str()), 1e-6);  // last time
+  EXPECT_GT(H5Aexists(d, "columns"), 0);
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
 }

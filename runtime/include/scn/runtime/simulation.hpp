@@ -13,6 +13,7 @@
 //
 // Results (all written under a temporary name, then renamed, also when a run fails):
 //   timeseries.csv   time, joints, bodies, wires, actor phases at the record rate
+//   timeseries.h5    the same as /timeseries (rows × columns), when large or asked for
 //   events.jsonl     one JSON object per actor transition: {"t", "actor", "from", "to"}
 //   summary.json     end reason, each action's start/end/outcome, wire maxima, statistics
 //   timing.json      wall time and speed (the only file that differs between equal runs)
@@ -63,6 +64,8 @@ struct RunOptions {
   double record_interval = 0.1;     // [s]
   double until = devs::kInfinity;   // end time [s]
   bool progress = false;            // one status line on stderr
+  bool hdf5 = false;                // also write timeseries.h5 (always when large)
+  std::size_t hdf5_threshold = 1'000'000;  // values in the time series above which HDF5 is written
   const std::atomic<bool>* interrupt = nullptr;  // set (e.g. by Ctrl-C) to stop cleanly
 };
 
