@@ -51,6 +51,19 @@ std::string fmt(double v) {
 
 // ============================================================== WorldHost
 
+// Adds the wall time of its scope to a counter (the run's profile in timing.json).
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& total) : total_(total), t0_(std::chrono::steady_clock::now()) {}
+  ~Stopwatch() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  Stopwatch(const Stopwatch&) = delete;
+  Stopwatch& operator=(const Stopwatch&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
 class WorldHost final : public scenario::ScenarioHost, public plugin::ActorContext {
  public:
   WorldHost(const dsl::Document& doc, const dsl::SourceSet* sources, const Factories& factories);
@@ -152,6 +165,7 @@ class WorldHost final : public scenario::ScenarioHost, public plugin::ActorConte
   std::vector<scenario::ActorPhase> phases_;
   std::uint64_t samples_ = 0;
   double last_sample_ = -1.0;
+  double dynamics_seconds_ = 0, recording_seconds_ = 0;  // the run's profile
   std::vector<std::string> columns_;  // of the time series
   std::vector<double> values_;        // row-major, for HDF5
   const scenario::Runner* runner_ = nullptr;
@@ -872,6 +886,7 @@ void WorldHost::check_finite(double t) {
 
 scenario::AdvanceOutcome WorldHost::advance(scenario::Time t_end) {
   if (t_end <= integrator_->time()) return {integrator_->time(), {}};
+  const Stopwatch watch(dynamics_seconds_);
   solve::AdvanceResult r;
   try {
     r = integrator_->advance(t_end);
@@ -894,6 +909,7 @@ scenario::AdvanceOutcome WorldHost::advance(scenario::Time t_end) {
 }
 
 void WorldHost::record(scenario::Time t) {
+  const Stopwatch watch(recording_seconds_);
   sync_world(t);
   ++samples_;
   last_sample_ = t;
@@ -1066,6 +1082,11 @@ RunResult WorldHost::run(const RunOptions& o) {
     timing["wall_seconds"] = res.wall_seconds;
     timing["scenario_seconds"] = res.end_time;
     timing["speed_vs_real_time"] = res.wall_seconds > 0 ? res.end_time / res.wall_seconds : 0.0;
+    // Where the time went: integrating the World (dynamics, event location), sampling the
+    // time series, and the rest — the DEVS kernel, the scenario's models and the host.
+    timing["profile"] = {{"dynamics_seconds", dynamics_seconds_},
+                         {"recording_seconds", recording_seconds_},
+                         {"devs_and_scenario_seconds", res.wall_seconds - dynamics_seconds_ - recording_seconds_}};
     write_file_atomically((fs::path(o.output_dir) / "timing.json").string(), timing.dump(2) + "\n");
   }
   return res;
