@@ -1095,7 +1095,11 @@ RunResult WorldHost::run(const RunOptions& o) {
 // ============================================================== Simulation
 
 Simulation::Simulation(const dsl::Document& doc, const dsl::SourceSet* sources, const Factories& factories)
-    : host_(std::make_unique<WorldHost>(doc, sources, factories)) {}
+    : doc_(doc), sources_(sources), factories_(factories), host_(std::make_unique<WorldHost>(doc, sources, factories)) {}
+void Simulation::reset() {
+  host_.reset();  // behaviours and force elements go before their factories' next objects
+  host_ = std::make_unique<WorldHost>(doc_, sources_, factories_);
+}
 Simulation::~Simulation() = default;
 RunResult Simulation::run(const RunOptions& options) { return host_->run(options); }
 mbd::World& Simulation::world() { return host_->world(); }

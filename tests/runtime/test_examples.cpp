@@ -188,3 +188,26 @@ TEST(Examples, SameInputSameBytes) {
   EXPECT_EQ(first[2], slurp(b.out / "summary.json"));
   EXPECT_FALSE(first[1].empty());
 }
+
+TEST(Examples, ResetRunRepeatsTheFirst) {
+  Shipped shipped;
+  dsl::ManifestRegistry manifests;
+  for (const auto& a : shipped.registry.actors()) manifests.add_actor(*a.manifest);
+  for (const auto& f : shipped.registry.forces()) manifests.add_force(*f.manifest);
+  dsl::LoadOptions lo;
+  lo.stdlib_dir = source_dir() + "/stdlib";
+  lo.manifests = &manifests;
+  const dsl::LoadResult loaded = dsl::load_file(source_dir() + "/examples/double_pendulum.scn", lo);
+  runtime::Simulation sim(loaded.doc, &loaded.sources, shipped.factories());
+  std::string first, replay;
+  for (std::string* into : {&first, &replay}) {
+    runtime::RunOptions o;
+    const fs::path out = fs::temp_directory_path() / "scn_example_reset";
+    o.output_dir = out.string();
+    ASSERT_TRUE(sim.run(o).ok);
+    *into = slurp(out / "timeseries.csv") + slurp(out / "events.jsonl") + slurp(out / "summary.json");
+    sim.reset();
+  }
+  EXPECT_FALSE(first.empty());
+  EXPECT_EQ(first, replay);
+}

@@ -106,11 +106,17 @@ class Simulation {
 
   /// Runs to the end (or options.until); never throws for a failed run: the result says why.
   RunResult run(const RunOptions& options);
+  /// Back to the initial state: the World, the actors' behaviours and the scenario are built
+  /// again from the document, so the next run() replays the first exactly.
+  void reset();
 
   [[nodiscard]] mbd::World& world();
   [[nodiscard]] const scenario::ScenarioPlan& plan() const;
 
  private:
+  const dsl::Document& doc_;
+  const dsl::SourceSet* sources_;
+  Factories factories_;
   std::unique_ptr<WorldHost> host_;
 };
 
