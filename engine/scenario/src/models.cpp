@@ -323,7 +323,7 @@ Time Executor::ta() const {
 
 // ---------------------------------------------------------------- Integrator
 
-Integrator::Integrator(ScenarioHost& host, Time max_macro_step, std::function<Time()> horizon)
+Integrator::Integrator(ScenarioHost& host, Time max_macro_step, std::function<Time()> horizon, std::size_t n_actions)
     : devs::Atomic("integrator"),
       trigger_on(add_in_port<Signal>("trigger_on")),
       trigger_off(add_in_port<Signal>("trigger_off")),
@@ -331,7 +331,9 @@ Integrator::Integrator(ScenarioHost& host, Time max_macro_step, std::function<Ti
       events(add_out_port<EventHit>("events")),
       host_(host),
       max_step_(max_macro_step),
-      horizon_(std::move(horizon)) {}
+      horizon_(std::move(horizon)) {
+  for (std::size_t i = 0; i < n_actions; ++i) action_events_.push_back(&add_out_port<EventHit>("event_" + std::to_string(i)));
+}
 
 void Integrator::delta_ext(Time e) {
   // IDLE × Trigger → SOLVE, SOLVE × Trigger → IDLE (the Executor's start and stop).
@@ -365,7 +367,13 @@ void Integrator::delta_int() {
 
 void Integrator::output() {
   result.emit(ResultMsg{ResultMsg::Source::kIntegrator, next_time(), ExecutorPhase::kPlay});
-  for (const EventHit& h : hits_) events.emit(h);
+  for (const EventHit& h : hits_) {
+    if (h.owner == EventHit::Owner::kActor) {
+      action_events_[static_cast<std::size_t>(h.index)]->emit(h);
+    } else {
+      events.emit(h);
+    }
+  }
 }
 
 // ---------------------------------------------------------------- Guard
@@ -574,6 +582,7 @@ OverallModel make_overall_model(const ScenarioPlan& plan, ScenarioHost& host, st
   auto& ctrl = root->add_in_port<Control>("simulation_ctrl");
   auto& result = root->add_out_port<ResultMsg>("result");
   elements->simulation_ctrl = &ctrl;
+  elements->root = root.get();
   elements->result = &result;
   elements->actors.assign(plan.actions.size(), nullptr);
 
@@ -604,7 +613,10 @@ OverallModel make_overall_model(const ScenarioPlan& plan, ScenarioHost& host, st
       const auto& ints = plan.guards[g].interrupts;
       if (std::find(ints.begin(), ints.end(), i) != ints.end()) sc.couple(el->guards[g]->fired, actor.interrupt);
     }
-    sc.couple("events", ap.id + ".event");
+    // This actor's located events: Integrator.event_i → Scenario.event_i → actor.event.
+    auto& in = sc.add_in_port<EventHit>("event_" + std::to_string(i));
+    sc.couple(in, actor.event);
+    el->root->couple(el->integrator->action_event(static_cast<std::size_t>(i)), in);
     sc.couple(actor.ended, static_cast<devs::OutPort<Signal>&>(sc.port("ended")));
     sc.couple(actor.done, static_cast<devs::OutPort<Signal>&>(sc.port("done")));
   };
@@ -618,7 +630,7 @@ OverallModel make_overall_model(const ScenarioPlan& plan, ScenarioHost& host, st
   auto& sc_done = scenario.add_out_port<Signal>("done");
   auto& sc_guards = scenario.add_out_port<Signal>("guard_fired");
   auto& supervisor = root->emplace<Supervisor>(plan, host);
-  auto& integrator = root->emplace<Integrator>(host, plan.max_macro_step, std::move(horizon));
+  auto& integrator = root->emplace<Integrator>(host, plan.max_macro_step, std::move(horizon), plan.actions.size());
   elements->generator = &generator;
   elements->executor = &executor;
   elements->scenario = &scenario;

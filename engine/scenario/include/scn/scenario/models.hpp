@@ -177,11 +177,14 @@ class Executor final : public devs::Atomic {
 class Integrator final : public devs::Atomic {
  public:
   /// `horizon` returns the next event time of every other model (Simulator::horizon()).
-  Integrator(ScenarioHost& host, Time max_macro_step, std::function<Time()> horizon);
+  /// Events of action i go out on action_event(i) only, those of guards and the stop
+  /// condition on `events`, so a located event costs O(1) however many actors there are.
+  Integrator(ScenarioHost& host, Time max_macro_step, std::function<Time()> horizon, std::size_t n_actions);
   devs::InPort<Signal>& trigger_on;   // Executor.start
   devs::InPort<Signal>& trigger_off;  // Executor.stop
   devs::OutPort<ResultMsg>& result;
   devs::OutPort<EventHit>& events;
+  [[nodiscard]] devs::OutPort<EventHit>& action_event(std::size_t i) { return *action_events_[i]; }
   [[nodiscard]] bool solving() const noexcept { return solving_; }
   [[nodiscard]] std::uint64_t advances() const noexcept { return advances_; }
 
@@ -195,6 +198,7 @@ class Integrator final : public devs::Atomic {
   std::function<Time()> horizon_;
   bool solving_ = false;
   Time sigma_ = 0.0;
+  std::vector<devs::OutPort<EventHit>*> action_events_;
   std::vector<EventHit> hits_;  // located at reached_, reported there
   Time reached_ = 0.0;          // the plant's time after the last advance
   std::uint64_t advances_ = 0;
@@ -274,6 +278,7 @@ class Sampler final : public devs::Atomic {
 /// Generator, Executor, Integrator}, EIC, EOC, IC, select⟩ of section 4.3.1, with
 /// select = Scenario Generator, Executor, Scenario, Integrator.
 struct ScenarioElements {
+  devs::Coupled* root = nullptr;
   devs::InPort<Control>* simulation_ctrl = nullptr;
   devs::OutPort<ResultMsg>* result = nullptr;  // root output "result"
   ScenarioGenerator* generator = nullptr;
