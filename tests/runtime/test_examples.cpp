@@ -52,18 +52,23 @@ struct ExampleRun {
   fs::path out;
 };
 
-ExampleRun run_example(const std::string& name, double record) {
-  Shipped shipped;
-  ExampleRun r;
-  // Settings get their defaults from the plug-ins' manifests, as in `scn run`.
+// Loads an example with the settings' defaults from the plug-ins' manifests, as `scn run` does.
+dsl::LoadResult load_example(const Shipped& shipped, const std::string& name) {
   dsl::ManifestRegistry manifests;
   for (const auto& a : shipped.registry.actors()) manifests.add_actor(*a.manifest);
   for (const auto& f : shipped.registry.forces()) manifests.add_force(*f.manifest);
   dsl::LoadOptions lo;
   lo.stdlib_dir = source_dir() + "/stdlib";
   lo.manifests = &manifests;
-  r.loaded = dsl::load_file(source_dir() + "/examples/" + name, lo);
-  EXPECT_EQ(r.loaded.diagnostics.error_count(), 0u);
+  dsl::LoadResult loaded = dsl::load_file(source_dir() + "/examples/" + name, lo);
+  EXPECT_EQ(loaded.diagnostics.error_count(), 0u) << name;
+  return loaded;
+}
+
+ExampleRun run_example(const std::string& name, double record) {
+  Shipped shipped;
+  ExampleRun r;
+  r.loaded = load_example(shipped, name);
   runtime::Simulation sim(r.loaded.doc, &r.loaded.sources, shipped.factories());
   runtime::RunOptions o;
   o.record_interval = record;
@@ -191,13 +196,7 @@ TEST(Examples, SameInputSameBytes) {
 
 TEST(Examples, ResetRunRepeatsTheFirst) {
   Shipped shipped;
-  dsl::ManifestRegistry manifests;
-  for (const auto& a : shipped.registry.actors()) manifests.add_actor(*a.manifest);
-  for (const auto& f : shipped.registry.forces()) manifests.add_force(*f.manifest);
-  dsl::LoadOptions lo;
-  lo.stdlib_dir = source_dir() + "/stdlib";
-  lo.manifests = &manifests;
-  const dsl::LoadResult loaded = dsl::load_file(source_dir() + "/examples/double_pendulum.scn", lo);
+  const dsl::LoadResult loaded = load_example(shipped, "double_pendulum.scn");
   runtime::Simulation sim(loaded.doc, &loaded.sources, shipped.factories());
   std::string first, replay;
   for (std::string* into : {&first, &replay}) {
