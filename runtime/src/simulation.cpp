@@ -108,6 +108,7 @@ class WorldHost final : public scenario::ScenarioHost, public plugin::ActorConte
     plugin::Target target;
     double start_time = 0;
     bool armed = false;
+    std::vector<const Expr*> relations;  // of `until`, each armed as a state event
     std::vector<std::pair<const Expr*, int>> reach_dirs;  // `reaches` directions at arming
     ActionResult result;
   };
@@ -152,6 +153,8 @@ class WorldHost final : public scenario::ScenarioHost, public plugin::ActorConte
   std::vector<ActionState> actions_;
   std::vector<Armed> armed_;
   std::vector<bool> guard_armed_;
+  std::vector<std::vector<const Expr*>> guard_relations_;  // of each guard's condition
+  std::vector<const Expr*> stop_relations_;                // of the stop condition
   scenario::ScenarioPlan plan_;
   mbd::VecX x0_;
   double t_ = 0.0;
@@ -394,10 +397,13 @@ plugin::Target WorldHost::resolve_target(const std::string& name, plugin::Target
 void WorldHost::build_forces(const Factories& f) {
   bool has_gravity = false;
   for (const dsl::ForceModule& fm : doc_.model.forces) {
-    plugin::Target target = resolve_target(fm.target, fm.target.empty() ? plugin::TargetKind::none
-                                                                         : entities_.count(fm.target) ? entities_.at(fm.target).kind
-                                                                                                      : plugin::TargetKind::body,
-                                           fm.loc);
+    // A module acts on the named entity (resolve_target reports an unknown name), or globally.
+    plugin::TargetKind kind = plugin::TargetKind::none;
+    if (!fm.target.empty()) {
+      auto it = entities_.find(fm.target);
+      kind = it != entities_.end() ? it->second.kind : plugin::TargetKind::body;
+    }
+    plugin::Target target = resolve_target(fm.target, kind, fm.loc);
     plugin::Settings s = settings_of(fm.settings);
     if (fm.kind == "gravity") {
       has_gravity = true;
@@ -511,10 +517,7 @@ void WorldHost::build_plan(const Factories& f) {
     }
     if (!st.behaviour) throw CompileError(where(a.loc) + "action " + a.id + ": unknown actor kind '" + a.actor_kind + "'");
     plan_.actions.push_back(scenario::ActionPlan{a.id, trig(a.trigger), a.interval, 0.1});
-    if (a.until) {
-      std::vector<const Expr*> rel;
-      collect_relations(*a.until, rel);
-    }
+    if (a.until) collect_relations(*a.until, st.relations);
   }
   for (const dsl::Guard& g : sc.guards) {
     scenario::GuardPlan gp{g.id, g.hold, {}};
@@ -522,6 +525,9 @@ void WorldHost::build_plan(const Factories& f) {
     plan_.guards.push_back(gp);
   }
   guard_armed_.assign(sc.guards.size(), false);
+  guard_relations_.resize(sc.guards.size());
+  for (std::size_t g = 0; g < sc.guards.size(); ++g) collect_relations(sc.guards[g].condition, guard_relations_[g]);
+  if (sc.stop) collect_relations(*sc.stop, stop_relations_);
   plan_.has_stop = sc.stop.has_value();
   phases_.assign(sc.actions.size(), scenario::ActorPhase::kReady);
   // Compile every observable once (errors name the position).
@@ -561,11 +567,7 @@ std::function<double()> WorldHost::observable(const std::string& target, const s
     case plugin::TargetKind::body: {
       const mbd::BodyRef b = e.body;
       if (b.is_ground()) return [] { return 0.0; };
-      auto com = [&w, b] {
-        const mbd::Model& m = w.model(b.multibody);
-        (void)m;
-        return w.body_position(b);
-      };
+      auto com = [&w, b] { return w.body_position(b); };
       if (name == "x") return [com] { return com().x(); };
       if (name == "y") return [com] { return com().y(); };
       if (name == "z") return [com] { return com().z(); };
@@ -723,22 +725,14 @@ void WorldHost::rearm() {
   };
   for (std::size_t i = 0; i < actions_.size(); ++i) {
     const ActionState& a = actions_[i];
-    if (!a.armed || !a.ir->until) continue;
-    std::vector<const Expr*> rel;
-    collect_relations(*a.ir->until, rel);
-    for (const Expr* r : rel) add(EventHit::Owner::kActor, static_cast<std::int32_t>(i), r, &a, false);
+    if (!a.armed) continue;
+    for (const Expr* r : a.relations) add(EventHit::Owner::kActor, static_cast<std::int32_t>(i), r, &a, false);
   }
   for (std::size_t g = 0; g < guard_armed_.size(); ++g) {
     if (!guard_armed_[g]) continue;
-    std::vector<const Expr*> rel;
-    collect_relations(doc_.scenario.guards[g].condition, rel);
-    for (const Expr* r : rel) add(EventHit::Owner::kGuard, static_cast<std::int32_t>(g), r, nullptr, true);
+    for (const Expr* r : guard_relations_[g]) add(EventHit::Owner::kGuard, static_cast<std::int32_t>(g), r, nullptr, true);
   }
-  if (doc_.scenario.stop) {
-    std::vector<const Expr*> rel;
-    collect_relations(*doc_.scenario.stop, rel);
-    for (const Expr* r : rel) add(EventHit::Owner::kStop, 0, r, nullptr, false);
-  }
+  for (const Expr* r : stop_relations_) add(EventHit::Owner::kStop, 0, r, nullptr, false);
   integrator_->set_events(std::move(events));
 }
 
@@ -757,15 +751,11 @@ void WorldHost::actor_begin(ActionIndex a, scenario::Time t) {
   s.result.start = t;
   s.result.outcome = ActionOutcome::kRunning;
   s.reach_dirs.clear();
-  if (s.ir->until) {
-    std::vector<const Expr*> rel;
-    collect_relations(*s.ir->until, rel);
-    for (const Expr* r : rel) {
-      if (r->op != Expr::Op::reaches) continue;
-      // The direction of motion: from where the observable is now towards the target.
-      const double gap = value(r->args[1], &s) - value(r->args[0], &s);
-      s.reach_dirs.emplace_back(r, gap >= 0 ? 1 : -1);
-    }
+  for (const Expr* r : s.relations) {
+    if (r->op != Expr::Op::reaches) continue;
+    // The direction of motion: from where the observable is now towards the target.
+    const double gap = value(r->args[1], &s) - value(r->args[0], &s);
+    s.reach_dirs.emplace_back(r, gap >= 0 ? 1 : -1);
   }
   try {
     s.behaviour->begin(*this);
