@@ -70,7 +70,7 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
     return reg.create_actor(kind, w, t, s);
   };
   f.force = [&reg](const std::string& kind, const mbd::World& w, const std::string& name, const plugin::Target& t,
-                   const plugin::Settings& s) { return reg.create_force(kind, w, name, t, s); };
+                   const plugin::Settings& s, const plugin::Environment& e) { return reg.create_force(kind, w, name, t, s, e); };
 
   std::unique_ptr<runtime::Simulation> sim;
   try {

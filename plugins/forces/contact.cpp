@@ -92,7 +92,8 @@ class ContactModule final : public ForceModuleKind {
   }
   const ForceModuleManifest& manifest() const override { return m_; }
   std::unique_ptr<mbd::ForceElement> create(const mbd::World& w, const std::string& instance, const Target& t,
-                                            const Settings& s) const override {
+                                            const Settings& s,
+                                            const Environment&) const override {
     const std::string who = "contact '" + instance + "'";
     check_settings(who, m_.settings, s);
     const mbd::BodyRef b = require_body(t, who);

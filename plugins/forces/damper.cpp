@@ -49,7 +49,8 @@ class DamperModule final : public ForceModuleKind {
   }
   const ForceModuleManifest& manifest() const override { return m_; }
   std::unique_ptr<mbd::ForceElement> create(const mbd::World& w, const std::string& instance, const Target& t,
-                                            const Settings& s) const override {
+                                            const Settings& s,
+                                            const Environment&) const override {
     check_settings("damper '" + instance + "'", m_.settings, s);
     const mbd::BodyRef b = require_body(t, "damper '" + instance + "'");
     auto n = [&](const char* k) { return number_or_default(m_.settings, s, k); };

@@ -16,13 +16,14 @@ class GravityModule final : public ForceModuleKind {
     m_.name = "gravity";
     m_.target = TargetKind::none;
     m_.description = "uniform gravity on every body, F = m·g at the centre of mass";
-    m_.settings = {vector3("g", dim::acceleration).describe("gravity vector, world axes (default [0, 0, -9.81] m/s^2)")};
+    m_.settings = {vector3("g", dim::acceleration).describe("gravity vector, world axes (default [0, 0, -g] with the environment's g = 9.80665 m/s^2)")};
   }
   const ForceModuleManifest& manifest() const override { return m_; }
   std::unique_ptr<mbd::ForceElement> create(const mbd::World&, const std::string& instance, const Target&,
-                                            const Settings& s) const override {
+                                            const Settings& s,
+                                            const Environment& env) const override {
     check_settings("gravity", m_.settings, s);
-    const mbd::Vec3 g = s.has("g") ? to_vec(s.get("g").vector) : mbd::Vec3(0.0, 0.0, -9.81);
+    const mbd::Vec3 g = s.has("g") ? to_vec(s.get("g").vector) : mbd::Vec3(0.0, 0.0, -env.gravity);
     return std::make_unique<mbd::Gravity>(g, instance);
   }
 

@@ -55,7 +55,8 @@ class SpringDamperModule final : public ForceModuleKind {
   }
   const ForceModuleManifest& manifest() const override { return m_; }
   std::unique_ptr<mbd::ForceElement> create(const mbd::World&, const std::string& instance, const Target&,
-                                            const Settings& s) const override {
+                                            const Settings& s,
+                                            const Environment&) const override {
     check_settings("spring_damper '" + instance + "'", m_.settings, s);
     auto n = [&](const char* k) { return number_or_default(m_.settings, s, k); };
     return std::make_unique<SpringDamper>(instance, s.get("from").point, s.get("to").point, n("stiffness"),

@@ -141,6 +141,7 @@ class WorldHost final : public scenario::ScenarioHost, public plugin::ActorConte
 
   const dsl::Document& doc_;
   const dsl::SourceSet* sources_;
+  plugin::Environment environment_;  // declared first: outlives the force elements made with it
   mbd::World world_;
   std::unique_ptr<solve::WorldSystem> system_;
   std::unique_ptr<solve::Integrator> integrator_;
@@ -395,6 +396,7 @@ plugin::Target WorldHost::resolve_target(const std::string& name, plugin::Target
 }
 
 void WorldHost::build_forces(const Factories& f) {
+  environment_.gravity = std::hypot(doc_.model.gravity[0], doc_.model.gravity[1], doc_.model.gravity[2]);
   bool has_gravity = false;
   for (const dsl::ForceModule& fm : doc_.model.forces) {
     // A module acts on the named entity (resolve_target reports an unknown name), or globally.
@@ -417,7 +419,7 @@ void WorldHost::build_forces(const Factories& f) {
     std::unique_ptr<mbd::ForceElement> element;
     try {
       if (!f.force) throw std::runtime_error("no force-module factory (plug-ins not loaded)");
-      element = f.force(fm.kind, world_, fm.name, target, s);
+      element = f.force(fm.kind, world_, fm.name, target, s, environment_);
     } catch (const std::exception& e) {
       throw CompileError(where(fm.loc) + "force module '" + fm.name + "' of kind '" + fm.kind + "': " + e.what());
     }

@@ -17,11 +17,14 @@ SCN_PLUGIN_DECLARE_STATIC(scn_forces);
 namespace scn::test {
 namespace {
 
+// Standard gravity, no sea, still air: outlives every element the tests create.
+const plugin::Environment kEnvironment{};
+
 using mbd::JointType;
 using mbd::Vec3;
 using plugin::Settings;
 
-constexpr double g0 = 9.81;
+constexpr double g0 = 9.80665;  // standard gravity, the environment's default
 
 plugin::Registry& registry() {
   static plugin::Registry r = [] {
@@ -63,7 +66,7 @@ plugin::Target body_target(mbd::BodyRef b) {
 
 void add(mbd::World& w, const std::string& module, const std::string& name, const plugin::Target& t,
          const Settings& s) {
-  w.add_force(registry().create_force(module, w, name, t, s));
+  w.add_force(registry().create_force(module, w, name, t, s, kEnvironment));
 }
 
 /// Integrates to t_end with RK4 (h = 1e-3) and returns the state.

@@ -17,6 +17,9 @@ SCN_PLUGIN_DECLARE_STATIC(scn_forces);
 namespace scn::test {
 namespace {
 
+// Standard gravity, no sea, still air: outlives every element the tests create.
+const plugin::Environment kEnvironment{};
+
 using plugin::PluginError;
 using plugin::Registry;
 using ::testing::HasSubstr;
@@ -191,7 +194,7 @@ TEST(PluginErrors, ThrowingCreateNamesPluginAndKind) {
                                     "' failed to create actor kind 'thrower' for 'Tug1': boom"));
   }
   try {
-    (void)r.create_force("thrower_force", w, "F1", t, {});
+    (void)r.create_force("thrower_force", w, "F1", t, {}, kEnvironment);
     FAIL();
   } catch (const plugin::CreateError& e) {
     EXPECT_TRUE(e.setting_error());
@@ -246,7 +249,7 @@ TEST(PluginLifetime, WorldDestroyedLastReleasesTheLibrary) {
       plugin::Settings::Value v;
       v.number = 3.0;
       s.set("linear", v);
-      w->add_force(r.create_force("damper", *w, "D1", t, s));
+      w->add_force(r.create_force("damper", *w, "D1", t, s, kEnvironment));
     }
     EXPECT_TRUE(is_loaded(lib));
     Eigen::VectorXd x = w->initial_state();
@@ -268,7 +271,7 @@ TEST(PluginLifetime, LoadAndUnloadRepeatedly) {
     w.add_multibody(mbd::Model(one_body("m", mbd::JointType::revolute, mbd::Vec3::UnitZ(), 1.0)));
     w.update(0.0, w.initial_state());
     auto b = r.create_actor("joint", w, joint_target(0, 0, "J"), rate(0.1));
-    auto g = r.create_force("gravity", w, "G", {}, {});
+    auto g = r.create_force("gravity", w, "G", {}, {}, kEnvironment);
   }
   EXPECT_FALSE(is_loaded(shipped("scn_actors")));
   EXPECT_FALSE(is_loaded(shipped("scn_forces")));

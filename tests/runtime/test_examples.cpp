@@ -36,7 +36,7 @@ struct Shipped {
       return registry.create_actor(k, w, t, s);
     };
     f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
-                     const plugin::Settings& s) { return registry.create_force(k, w, n, t, s); };
+                     const plugin::Settings& s, const plugin::Environment& e) { return registry.create_force(k, w, n, t, s, e); };
     return f;
   }
 };

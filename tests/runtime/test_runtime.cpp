@@ -107,7 +107,7 @@ runtime::Factories test_factories() {
     return nullptr;
   };
   f.force = [](const std::string& kind, const mbd::World&, const std::string& name, const plugin::Target&,
-               const plugin::Settings& s) -> std::unique_ptr<mbd::ForceElement> {
+               const plugin::Settings& s, const plugin::Environment&) -> std::unique_ptr<mbd::ForceElement> {
     if (kind == "gravity") {
       const auto g = s.get("g").vector;
       return std::make_unique<mbd::Gravity>(mbd::Vec3(g[0], g[1], g[2]), name);

@@ -299,7 +299,8 @@ std::unique_ptr<ActorBehaviour> Registry::create_actor(std::string_view kind, mb
 
 std::unique_ptr<mbd::ForceElement> Registry::create_force(std::string_view kind, const mbd::World& world,
                                                           const std::string& instance, const Target& target,
-                                                          const Settings& settings) const {
+                                                          const Settings& settings,
+                                                          const Environment& environment) const {
   auto it = impl_->forces.find(kind);
   if (it == impl_->forces.end())
     throw PluginError("no loaded plug-in provides force module '" + std::string(kind) +
@@ -307,7 +308,7 @@ std::unique_ptr<mbd::ForceElement> Registry::create_force(std::string_view kind,
   const ForceEntry& e = it->second;
   std::unique_ptr<mbd::ForceElement> inner;
   try {
-    inner = e.kind->create(world, instance, target, settings);
+    inner = e.kind->create(world, instance, target, settings, environment);
   } catch (const std::exception& ex) {
     const bool setting = dynamic_cast<const SettingError*>(&ex) != nullptr;
     throw CreateError(e.origin, std::string(kind),

@@ -30,7 +30,7 @@ class ThrowingModule final : public plugin::ForceModuleKind {
   ThrowingModule() { m_.name = "thrower_force"; }
   const plugin::ForceModuleManifest& manifest() const override { return m_; }
   std::unique_ptr<mbd::ForceElement> create(const mbd::World&, const std::string&, const plugin::Target&,
-                                            const plugin::Settings&) const override {
+                                            const plugin::Settings&, const plugin::Environment&) const override {
     throw plugin::SettingError("setting 'stiffness' must be positive");
   }
 

@@ -55,7 +55,7 @@ struct Factories {
       actor;
   std::function<std::unique_ptr<mbd::ForceElement>(const std::string& kind, const mbd::World&,
                                                    const std::string& instance, const plugin::Target&,
-                                                   const plugin::Settings&)>
+                                                   const plugin::Settings&, const plugin::Environment&)>
       force;
 };
 

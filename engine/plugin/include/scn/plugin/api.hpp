@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "scn/mbd/world.hpp"
+#include "scn/plugin/environment.hpp"
 #include "scn/plugin/manifest.hpp"
 
 namespace scn::mbd {
@@ -34,7 +35,7 @@ namespace scn::plugin {
 
 /// Bumped whenever a type in this header changes layout or meaning. A library built against
 /// another version is refused with both numbers named.
-inline constexpr int kAbiVersion = 1;
+inline constexpr int kAbiVersion = 2;
 
 /// A user error in a setting or a target (the message names the setting and says what to do).
 class SettingError final : public std::runtime_error {
@@ -126,10 +127,11 @@ class ForceModuleKind {
  public:
   virtual ~ForceModuleKind() = default;
   [[nodiscard]] virtual const ForceModuleManifest& manifest() const = 0;
-  /// One force element per use; throws SettingError for settings it cannot accept.
+  /// One force element per use; throws SettingError for settings it cannot accept. The
+  /// environment (gravity, sea, air) outlives the element.
   [[nodiscard]] virtual std::unique_ptr<mbd::ForceElement> create(const mbd::World& world, const std::string& instance,
-                                                                  const Target& target,
-                                                                  const Settings& settings) const = 0;
+                                                                  const Target& target, const Settings& settings,
+                                                                  const Environment& environment) const = 0;
 };
 
 /// Implemented (as a second base) by force elements that report values a scenario can observe:

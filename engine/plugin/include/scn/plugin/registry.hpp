@@ -101,7 +101,8 @@ class Registry final {
   /// library loaded; unwrap() reaches the plug-in's own element. Errors as create_actor.
   [[nodiscard]] std::unique_ptr<mbd::ForceElement> create_force(std::string_view kind, const mbd::World& world,
                                                                 const std::string& instance, const Target& target,
-                                                                const Settings& settings) const;
+                                                                const Settings& settings,
+                                                                const Environment& environment) const;
 
  private:
   struct Impl;
