@@ -44,6 +44,7 @@ struct RunOptions {
   double until = 1e300;            // --until [s]
   bool quiet = false;
   bool hdf5 = false;               // --hdf5: also write timeseries.h5 (always when large)
+  bool log_polls = false;          // --log-polls: every Δt poll in events.jsonl
   Overrides overrides;
   std::vector<std::string> plugin_path;
 };

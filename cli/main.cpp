@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--record", run_record, "sampling interval of timeseries.csv (default 0.1 s)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress line");
   run_cmd->add_flag("--hdf5", run.hdf5, "also write timeseries.h5 (written anyway above a million values)");
+  run_cmd->add_flag("--log-polls", run.log_polls, "also log every actor poll (ACT/CHECK) in events.jsonl");
   run_cmd->add_option("--plugin-path", run.plugin_path, "a folder of plug-ins, searched first (repeatable)");
 
   CLI11_PARSE(app, argc, argv);

@@ -10,15 +10,16 @@
 #include "commands.hpp"
 #include "plugin_support.hpp"
 #include "scn/dsl/frontend.hpp"
+#include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
 
 namespace scn::cli {
 
 namespace {
 
-std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_interrupted{0};
 
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
+extern "C" void on_signal(int sig) { g_interrupted.store(sig); }
 
 std::string seconds_text(double s) {
   std::ostringstream os;
@@ -74,7 +75,7 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
 
   std::unique_ptr<runtime::Simulation> sim;
   try {
-    sim = std::make_unique<runtime::Simulation>(loaded.doc, &loaded.sources, f);
+    sim = std::make_unique<runtime::Simulation>(runtime::compile(loaded.doc, &loaded.sources, plugins->manifests), f);
   } catch (const std::exception& e) {
     err << "scn: error: " << e.what() << "\n";
     return 1;
@@ -86,10 +87,25 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   ro.until = o.until;
   ro.progress = !o.quiet && isatty(STDERR_FILENO);
   ro.hdf5 = o.hdf5;
+  ro.log_polls = o.log_polls;
   ro.interrupt = &g_interrupted;
-  auto previous = std::signal(SIGINT, on_sigint);
-  const runtime::RunResult r = sim->run(ro);
-  std::signal(SIGINT, previous);
+  // SIGINT, SIGTERM and SIGHUP end the run cleanly: results kept, the summary says which.
+  auto prev_int = std::signal(SIGINT, on_signal);
+  auto prev_term = std::signal(SIGTERM, on_signal);
+  auto prev_hup = std::signal(SIGHUP, on_signal);
+  runtime::RunResult r;
+  try {
+    r = sim->run(ro);
+  } catch (const std::exception& e) {
+    std::signal(SIGINT, prev_int);
+    std::signal(SIGTERM, prev_term);
+    std::signal(SIGHUP, prev_hup);
+    err << "scn: error: " << e.what() << "\n";
+    return 2;
+  }
+  std::signal(SIGINT, prev_int);
+  std::signal(SIGTERM, prev_term);
+  std::signal(SIGHUP, prev_hup);
 
   out << o.file << ": " << r.end_reason << " at t = " << seconds_text(r.end_time) << " s\n";
   out << "  " << std::left << std::setw(12) << "action" << std::setw(15) << "outcome" << std::right << std::setw(12)
@@ -106,7 +122,8 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   out << "  " << r.integrator_steps << " integrator steps, " << r.devs_transitions << " DEVS transitions, "
       << seconds_text(r.wall_seconds) << " s wall (" << std::setprecision(4)
       << (r.wall_seconds > 0 ? r.end_time / r.wall_seconds : 0.0) << "x real time)\n";
-  if (!o.output_dir.empty()) out << "  results in " << o.output_dir << "/ (timeseries.csv, events.jsonl, summary.json)\n";
+  if (!o.output_dir.empty())
+    out << "  results in " << o.output_dir << "/ (timeseries.csv + .json, events.jsonl, summary.json, timing.json)\n";
   if (!r.ok) {
     err << "scn: error: " << r.error << "\n";
     return 1;

@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "../../tests/mbd/test_models.hpp"
+#include <scn/mbd/chain.hpp>
 
 namespace {
 
@@ -24,7 +24,7 @@ struct ScnChain {
   scn::mbd::World world;
   Eigen::VectorXd x, xdot, qdd;
   explicit ScnChain(int n) {
-    world.add_multibody(scn::mbd::Model(scn::test::chain_spec(n)));
+    world.add_multibody(scn::mbd::Model(scn::mbd::chain_spec(n)));
     world.add_force(std::make_unique<scn::mbd::Gravity>());
     x = world.initial_state();
     for (int i = 0; i < world.nv(); ++i) {

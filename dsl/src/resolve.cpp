@@ -14,6 +14,7 @@
 #include "parser.hpp"
 #include "scn/dsl/frontend.hpp"
 #include "scn/dsl/units.hpp"
+#include "scn/plugin/observables.hpp"
 
 namespace scn::dsl {
 
@@ -111,6 +112,9 @@ class Resolver {
   std::optional<Expr> cond(int file, const ast::Operand& o, const Scope& scope);
   std::optional<Expr> cond_ref(int file, const ast::Ref& r, const Scope& scope);
   std::optional<Expr> cond_op(const std::string& op, Expr a, Expr b, SourceLoc at);
+  // An observable a force module declares is there only where such a module acts.
+  bool module_provides(const std::string& entity, TargetKind tk, const std::string& name) const;
+  std::string module_kind_of(TargetKind tk, const std::string& name) const;
 
   // ---- declarations --------------------------------------------------------------------
   void declare_unit(int file, const ast::NamedValue& nv);
@@ -550,6 +554,14 @@ std::optional<Expr> Resolver::cond_ref(int file, const ast::Ref& r, const Scope&
   for (const auto& o : obs) {
     names.push_back(o.name);
     if (o.name == rest) {
+      if (!module_provides(entity, tk, rest)) {
+        diags_.error("L02", e.loc,
+                     "'" + entity + "." + rest + "' is reported by a force module, and no such module acts on '" +
+                         entity + "'",
+                     "add the module (e.g. 'force " + module_kind_of(tk, rest) + " … { target = " + entity +
+                         " … }') or observe another value");
+        return std::nullopt;
+      }
       e.op = Expr::Op::observable;
       e.target = entity;
       e.observable = rest;
@@ -566,6 +578,31 @@ std::optional<Expr> Resolver::cond_ref(int file, const ast::Ref& r, const Scope&
   diags_.error("L02", e.loc, "unknown observable '" + rest + "' of " + plugin::to_string(tk) + " '" + entity + "'",
                near.empty() ? std::string() : "did you mean '" + entity + "." + near + "'?");
   return std::nullopt;
+}
+
+bool Resolver::module_provides(const std::string& entity, TargetKind tk, const std::string& name) const {
+  auto declares = [&](const std::vector<plugin::ObservableSpec>& list) {
+    return std::any_of(list.begin(), list.end(), [&](const plugin::ObservableSpec& o) { return o.name == name; });
+  };
+  if (plugin::find_intrinsic(tk, name) != nullptr) return true;
+  for (const std::string& k : manifests_.actor_names()) {
+    const plugin::ActorManifest* m = manifests_.actor(k);
+    if (m->target == tk && declares(m->observables)) return true;
+  }
+  for (const ForceModule& f : doc_.model.forces) {
+    const plugin::ForceModuleManifest* m = manifests_.force(f.kind);
+    if (m != nullptr && f.target == entity && declares(m->observables)) return true;
+  }
+  return false;
+}
+
+std::string Resolver::module_kind_of(TargetKind tk, const std::string& name) const {
+  for (const std::string& k : manifests_.force_names()) {
+    const plugin::ForceModuleManifest* m = manifests_.force(k);
+    for (const auto& o : m->observables)
+      if (m->target == tk && o.name == name) return k;
+  }
+  return "<module>";
 }
 
 std::optional<Expr> Resolver::cond_op(const std::string& op, Expr a, Expr b, SourceLoc at) {
@@ -1236,13 +1273,13 @@ void Resolver::integrator_block(int file, const ast::Block& b, const Scope& scop
     diags_.error("L02", loc(file, b.names[0]), "unknown integrator '" + integ.method + "'",
                  near.empty() ? "" : "did you mean '" + near + "'?");
   }
-  properties(diags_, file, b, {"step", "rtol", "atol"}, "integrator", [&](const std::string& key, const ast::Property& p) {
+  properties(diags_, file, b, {"step", "poll", "rtol", "atol"}, "integrator", [&](const std::string& key, const ast::Property& p) {
     const Value v = eval(file, p.value, scope);
     if (v.kind == Value::Kind::invalid) return;
-    if (key == "step") {
-      if (expect_dim(v, d::time, "step")) {
-        if (v.si <= 0) diags_.error("L07", v.loc, "the step must be > 0");
-        integ.step = v.si;
+    if (key == "step" || key == "poll") {
+      if (expect_dim(v, d::time, key)) {
+        if (!(v.si > 0)) diags_.error("L07", v.loc, "the " + key + " must be > 0");
+        (key == "step" ? integ.step : integ.poll) = v.si;
       }
     } else if (expect_dim(v, d::none, key)) {
       (key == "rtol" ? integ.rtol : integ.atol) = v.si;

@@ -1,2 +1,2 @@
 # The scenario manager's DEVS models (Actor, ScenarioGenerator, Executor, Integrator, …).
-scn_add_library(scn_scenario SOURCES src/models.cpp DEPS scn::scn_devs)
+scn_add_library(scn_scenario SOURCES src/models.cpp src/condition.cpp DEPS scn::scn_devs)

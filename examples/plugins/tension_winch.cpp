@@ -6,6 +6,7 @@
 
 #include <scn/mbd/forces.hpp>
 #include <scn/plugin/export.hpp>
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 namespace {

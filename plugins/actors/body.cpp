@@ -1,9 +1,11 @@
 // Actor kind `body`: for the action's window, applies a given force and torque at a body's
 // centre of mass, and/or switches a named force-module instance on (off again at the end).
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include "../common/body_util.hpp"
 #include "kinds.hpp"
+#include "scn/plugins/shipped_manifests.hpp"
 
 namespace scn::plugins {
 namespace {
@@ -11,24 +13,6 @@ namespace {
 using namespace plugin;
 namespace d = plugin::dim;
 
-ActorManifest body_manifest() {
-  ActorManifest m;
-  m.name = "body";
-  m.target = TargetKind::body;
-  m.description = "applies a force and torque to a body, or switches a force module on, while the action runs";
-  m.settings = {
-      vector3("force", d::force).describe("force at the centre of mass, world axes"),
-      vector3("torque", d::torque).describe("couple, world axes"),
-      reference("module").describe("a force module to switch on while the action runs"),
-  };
-  m.observables = {
-      observable("x", d::length, "COM position x"), observable("y", d::length, "COM position y"),
-      observable("z", d::length, "COM position z"), observable("speed", d::velocity, "COM speed"),
-      observable("roll", d::angle),                 observable("pitch", d::angle),
-      observable("yaw", d::angle),
-  };
-  return m;
-}
 
 /// F at the centre of mass and a couple n, world axes.
 class BodyLoad final : public mbd::ForceElement {
@@ -91,7 +75,7 @@ class BodyKind final : public ActorKind {
   }
 
  private:
-  ActorManifest m_ = body_manifest();
+  ActorManifest m_ = body_actor_manifest();
 };
 
 }  // namespace

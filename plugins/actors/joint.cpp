@@ -2,10 +2,12 @@
 // position, through a PID force element (joint_pid.hpp).
 #include <cmath>
 
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include "joint_pid.hpp"
 #include "kinds.hpp"
+#include "scn/plugins/shipped_manifests.hpp"
 
 namespace scn::plugins {
 namespace {
@@ -13,32 +15,6 @@ namespace {
 using namespace plugin;
 namespace d = plugin::dim;
 
-ActorManifest joint_manifest() {
-  ActorManifest m;
-  m.name = "joint";
-  m.target = TargetKind::joint;
-  m.description = "drives a joint coordinate at a rate, or to a target position, through a PID controller";
-  m.settings = {
-      quantity("rate", d::time.pow(-1)).per_coordinate().required().describe("coordinate rate setpoint"),
-      quantity("target", d::none).per_coordinate().describe("position to drive to at |rate| and hold; ends the action"),
-      quantity("tolerance", d::none).per_coordinate().default_value(1e-3).min(0.0)
-          .describe("|position − target| that ends the action"),
-      quantity("kp", d::none).default_value(1.0).min(0.0).describe("proportional gain, times M·ω²"),
-      quantity("ki", d::none).default_value(0.5).min(0.0).describe("integral gain, times M·ω³ (set 0 for a joint whose load swings on a wire: the hold torque taken at engagement carries the static load, and an integral loop can go unstable)"),
-      quantity("kd", d::none).default_value(2.0).min(0.0).describe("derivative gain, times M·ω"),
-      quantity("bandwidth", d::time.pow(-1)).default_value(10.0).min(0.0).describe("controller frequency ω"),
-      symbol("at_end", {"hold", "release"}).describe("hold the final position (default) or release the joint"),
-  };
-  m.observables = {
-      observable("angle", d::angle, "revolute joint angle"),
-      observable("position", d::none, "joint coordinate", true),
-      observable("rate", d::time.pow(-1), "joint coordinate rate", true),
-      observable("torque", d::none, "actuator effort"),
-  };
-  m.driven_observable = "position";
-  m.rate_setting = "rate";
-  return m;
-}
 
 class JointBehaviour final : public ActorBehaviour {
  public:
@@ -130,7 +106,7 @@ class JointKind final : public ActorKind {
   }
 
  private:
-  ActorManifest m_ = joint_manifest();
+  ActorManifest m_ = joint_actor_manifest();
 };
 
 }  // namespace

@@ -68,7 +68,7 @@ class JointPid final : public mbd::ForceElement, public plugin::ObservableSource
     const double ed = reference_rate(t) - w.joint_velocity(mb_, joint_);
     const double om = g_.bandwidth;
     effort_ = hold_ + g_.inertia * (g_.kp * om * om * e + g_.ki * om * om * om * integral_ + g_.kd * om * ed);
-    acc.add_joint_force(mb_, joint_, 0, effort_);
+    acc.add_actuator_force(mb_, joint_, 0, effort_);
   }
   int mb_, joint_;
   Gains g_;

@@ -1,6 +1,7 @@
 // Actor kind `normal`: the paper's collector. It does nothing; its action ends by its
 // `until` condition or interval, and it joins or fans out triggers.
 #include "kinds.hpp"
+#include "scn/plugins/shipped_manifests.hpp"
 
 namespace scn::plugins {
 namespace {
@@ -13,18 +14,13 @@ class NormalBehaviour final : public ActorBehaviour {
 
 class NormalKind final : public ActorKind {
  public:
-  NormalKind() {
-    m_.name = "normal";
-    m_.target = TargetKind::none;
-    m_.description = "does nothing; waits or collects triggers";
-  }
   const ActorManifest& manifest() const override { return m_; }
   std::unique_ptr<ActorBehaviour> create(mbd::World&, const Target&, const Settings&) const override {
     return std::make_unique<NormalBehaviour>();
   }
 
  private:
-  ActorManifest m_;
+  ActorManifest m_ = normal_actor_manifest();
 };
 
 }  // namespace

@@ -3,9 +3,11 @@
 #include <optional>
 
 #include <scn/mbd/forces.hpp>
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include "kinds.hpp"
+#include "scn/plugins/shipped_manifests.hpp"
 
 namespace scn::plugins {
 namespace {
@@ -13,25 +15,6 @@ namespace {
 using namespace plugin;
 namespace d = plugin::dim;
 
-ActorManifest wire_manifest() {
-  ActorManifest m;
-  m.name = "wire";
-  m.target = TargetKind::wire;
-  m.description = "pays a wire in (negative rate) or out (positive) towards a length";
-  m.settings = {
-      quantity("rate", d::velocity).required().describe("pay-out rate of the unstretched length"),
-      symbol("type", {"wire", "spring"}).describe("a wire goes slack in compression, a spring does not"),
-      quantity("length", d::length).min(0.0).describe("target unstretched length; ends the action"),
-  };
-  m.observables = {
-      observable("length", d::length, "unstretched length"),
-      observable("tension", d::force, "axial force"),
-      observable("rate", d::velocity, "pay-out rate"),
-  };
-  m.driven_observable = "length";
-  m.rate_setting = "rate";
-  return m;
-}
 
 class WireBehaviour final : public ActorBehaviour {
  public:
@@ -78,7 +61,7 @@ class WireKind final : public ActorKind {
   }
 
  private:
-  ActorManifest m_ = wire_manifest();
+  ActorManifest m_ = wire_actor_manifest();
 };
 
 }  // namespace

@@ -6,14 +6,16 @@
 //   F_n = max(0, k·δ − c·(v_rel·n))                       (N, along n)
 //   F_t = −μ·F_n·v_t / max(|v_t|, v_slip)                 (v_t tangential part of v_rel)
 // applied at p on the body, and the opposite on the support body.
-// Points: the setting `point` (one Body.point), else the 8 corners of the body's box shape.
+// Points: the setting `contact_point` (one Body.point), else the 8 corners of the body's box shape.
 // At rest a single point sinks m·g/k.
 #include <vector>
 
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include "../common/body_util.hpp"
 #include "modules.hpp"
+#include "scn/plugins/shipped_manifests.hpp"
 
 namespace scn::plugins {
 namespace {
@@ -74,22 +76,6 @@ class Contact final : public mbd::ForceElement, public ObservableSource {
 
 class ContactModule final : public ForceModuleKind {
  public:
-  ContactModule() {
-    m_.name = "contact";
-    m_.target = TargetKind::body;
-    m_.description = "penalty contact of a body's points or box against the ground or a support body, with friction";
-    m_.settings = {
-        reference("with").required().describe("'ground', or the support body"),
-        quantity("stiffness", d::stiffness).required().min(0.0).describe("k per contact point (N/m)"),
-        quantity("damping", d::damping).default_value(0.0).min(0.0).describe("c per contact point (N·s/m)"),
-        quantity("friction", d::none).default_value(0.3).min(0.0).describe("Coulomb coefficient μ"),
-        reference("point").describe("one contact point Body.point (default: the corners of the body's box)"),
-        quantity("height", d::length).default_value(0.0).describe("offset of the plane along its normal"),
-        quantity("slip_velocity", d::velocity).default_value(0.01).min(1e-9)
-            .describe("sliding speed below which friction is proportional to speed"),
-    };
-    m_.observables = {observable("contact_force", d::force, "normal contact force")};
-  }
   const ForceModuleManifest& manifest() const override { return m_; }
   std::unique_ptr<mbd::ForceElement> create(const mbd::World& w, const std::string& instance, const Target& t,
                                             const Settings& s,
@@ -98,12 +84,12 @@ class ContactModule final : public ForceModuleKind {
     check_settings(who, m_.settings, s);
     const mbd::BodyRef b = require_body(t, who);
     std::vector<mbd::Vec3> points;
-    if (s.has("point")) {
-      points.push_back(to_vec(s.get("point").point.position));
+    if (s.has("contact_point")) {
+      points.push_back(to_vec(s.get("contact_point").point.position));
     } else {
       const mbd::Shape& shape = w.model(b.multibody).shape(b.body);
       if (shape.kind != mbd::Shape::Kind::box)
-        throw SettingError(who + ": body '" + t.name + "' has no box shape; give a contact 'point'");
+        throw SettingError(who + ": body '" + t.name + "' has no box shape; give 'contact_point = Body.point'");
       const mbd::Vec3 h = 0.5 * shape.size;
       for (int i = 0; i < 8; ++i)
         points.emplace_back((i & 1 ? 1 : -1) * h.x(), (i & 2 ? 1 : -1) * h.y(), (i & 4 ? 1 : -1) * h.z());
@@ -125,7 +111,7 @@ class ContactModule final : public ForceModuleKind {
   }
 
  private:
-  ForceModuleManifest m_;
+  ForceModuleManifest m_ = contact_module_manifest();
 };
 
 }  // namespace

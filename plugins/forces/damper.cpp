@@ -1,10 +1,12 @@
 // Force module `damper`: translational and rotational damping of a body, linear and quadratic:
 //   F = −(c·v + c₂·|v|·v)   at the centre of mass, v its velocity (world axes)
 //   n = −(c_r·ω + c_r2·|ω|·ω)                     ω the body's angular velocity
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include "../common/body_util.hpp"
 #include "modules.hpp"
+#include "scn/plugins/shipped_manifests.hpp"
 
 namespace scn::plugins {
 namespace {
@@ -33,20 +35,6 @@ class Damper final : public mbd::ForceElement {
 
 class DamperModule final : public ForceModuleKind {
  public:
-  DamperModule() {
-    m_.name = "damper";
-    m_.target = TargetKind::body;
-    m_.description = "linear and quadratic damping of a body's translation and rotation";
-    m_.settings = {
-        quantity("linear", d::damping).required().min(0.0).describe("c: F = −c·v (N·s/m)"),
-        quantity("angular", d::torque * d::time / d::angle).default_value(0.0).min(0.0)
-            .describe("c_r: n = −c_r·ω (N·m·s/rad)"),
-        quantity("quadratic", d::mass / d::length).default_value(0.0).min(0.0)
-            .describe("c₂: F = −c₂·|v|·v (N·s²/m²)"),
-        quantity("angular_quadratic", d::inertia / d::angle.pow(2)).default_value(0.0).min(0.0)
-            .describe("c_r2: n = −c_r2·|ω|·ω (N·m·s²/rad²)"),
-    };
-  }
   const ForceModuleManifest& manifest() const override { return m_; }
   std::unique_ptr<mbd::ForceElement> create(const mbd::World& w, const std::string& instance, const Target& t,
                                             const Settings& s,
@@ -59,7 +47,7 @@ class DamperModule final : public ForceModuleKind {
   }
 
  private:
-  ForceModuleManifest m_;
+  ForceModuleManifest m_ = damper_module_manifest();
 };
 
 }  // namespace

@@ -1,9 +1,11 @@
 // Force module `gravity`: uniform gravity on every body (mbd::Gravity), F_i = m_i·g.
 #include <scn/mbd/forces.hpp>
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include "../common/body_util.hpp"
 #include "modules.hpp"
+#include "scn/plugins/shipped_manifests.hpp"
 
 namespace scn::plugins {
 namespace {
@@ -12,12 +14,6 @@ using namespace plugin;
 
 class GravityModule final : public ForceModuleKind {
  public:
-  GravityModule() {
-    m_.name = "gravity";
-    m_.target = TargetKind::none;
-    m_.description = "uniform gravity on every body, F = m·g at the centre of mass";
-    m_.settings = {vector3("g", dim::acceleration).describe("gravity vector, world axes (default [0, 0, -g] with the environment's g = 9.80665 m/s^2)")};
-  }
   const ForceModuleManifest& manifest() const override { return m_; }
   std::unique_ptr<mbd::ForceElement> create(const mbd::World&, const std::string& instance, const Target&,
                                             const Settings& s,
@@ -28,7 +24,7 @@ class GravityModule final : public ForceModuleKind {
   }
 
  private:
-  ForceModuleManifest m_;
+  ForceModuleManifest m_ = gravity_module_manifest();
 };
 
 }  // namespace

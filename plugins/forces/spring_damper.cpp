@@ -2,10 +2,12 @@
 //   l = |p_b − p_a|, u = (p_b − p_a)/l, l̇ = (v_b − v_a)·u
 //   T = k·(l − L) + c·l̇            (N, positive in tension)
 //   force T·u on a, −T·u on b;     V = ½·k·(l − L)²
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include "../common/body_util.hpp"
 #include "modules.hpp"
+#include "scn/plugins/shipped_manifests.hpp"
 
 namespace scn::plugins {
 namespace {
@@ -41,18 +43,6 @@ class SpringDamper final : public mbd::ForceElement {
 
 class SpringDamperModule final : public ForceModuleKind {
  public:
-  SpringDamperModule() {
-    m_.name = "spring_damper";
-    m_.target = TargetKind::none;
-    m_.description = "linear spring and damper between two body points";
-    m_.settings = {
-        reference("from").required().describe("point a, Body.point"),
-        reference("to").required().describe("point b, Body.point"),
-        quantity("stiffness", d::stiffness).required().min(0.0).describe("k (N/m)"),
-        quantity("damping", d::damping).default_value(0.0).min(0.0).describe("c (N·s/m)"),
-        quantity("length", d::length).default_value(0.0).min(0.0).describe("rest length L (m)"),
-    };
-  }
   const ForceModuleManifest& manifest() const override { return m_; }
   std::unique_ptr<mbd::ForceElement> create(const mbd::World&, const std::string& instance, const Target&,
                                             const Settings& s,
@@ -64,7 +54,7 @@ class SpringDamperModule final : public ForceModuleKind {
   }
 
  private:
-  ForceModuleManifest m_;
+  ForceModuleManifest m_ = spring_damper_module_manifest();
 };
 
 }  // namespace

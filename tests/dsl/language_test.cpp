@@ -229,8 +229,8 @@ TEST(Language, UnitOnTheNextLineIsNotAUnit) {
   const LoadResult r = test::load("integrator rk4 { step = 1 ms  rtol = 1e-6  atol = 1e-9 }\n");
   EXPECT_EQ(r.diagnostics.error_count(), 0u) << test::all_text(r);
   EXPECT_DOUBLE_EQ(r.doc.model.integrator.step, 1e-3);
-  EXPECT_DOUBLE_EQ(r.doc.model.integrator.rtol, 1e-6);
-  EXPECT_DOUBLE_EQ(r.doc.model.integrator.atol, 1e-9);
+  EXPECT_DOUBLE_EQ(r.doc.model.integrator.rtol.value_or(0), 1e-6);
+  EXPECT_DOUBLE_EQ(r.doc.model.integrator.atol.value_or(0), 1e-9);
 }
 
 TEST(Language, ParamShadowingAUnitIsRejected) {

@@ -39,6 +39,22 @@ step("scn lint" ${prefix}/bin/scn lint --plugin-path ${example} ${SCN_SOURCE_DIR
 step("scn plan" ${prefix}/bin/scn plan --plugin-path ${example} ${SCN_SOURCE_DIR}/examples/plugins/winch.scn)
 expect("${step_out}" "Hold")
 expect("${step_out}" "Hoist")
+# The whole scenario runs with the plug-in: every action ends, the luff reaches 40 deg.
+step("scn run" ${prefix}/bin/scn run --plugin-path ${example} -q -o ${WORK_DIR}/winch_run
+     ${SCN_SOURCE_DIR}/examples/plugins/winch.scn)
+expect("${step_out}" "stop condition met")
+file(READ ${WORK_DIR}/winch_run/summary.json summary)
+string(JSON outcome GET "${summary}" actions 0 outcome)
+string(JSON luff_end GET "${summary}" actions 0 end)
+string(JSON max_tension GET "${summary}" wires 0 max_tension)
+if(NOT outcome STREQUAL "done" OR luff_end LESS 18 OR luff_end GREATER 22)
+  message(FATAL_ERROR "the luff (10 deg at 0.5 deg/s) should end near 20 s, got ${outcome} at ${luff_end}")
+endif()
+# A 50 t block: the winch holds 600 kN, the hoist lifts it; nothing near a snap load.
+if(max_tension GREATER 1500000)
+  message(FATAL_ERROR "W1's maximum tension ${max_tension} N is far above the block's weight")
+endif()
+
 # Without the plug-in, lint names the unknown kind.
 execute_process(COMMAND ${prefix}/bin/scn lint ${SCN_SOURCE_DIR}/examples/plugins/winch.scn
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

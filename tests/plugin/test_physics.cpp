@@ -144,7 +144,7 @@ TEST(ContactModule, PointRestsAtPenetrationWeightOverStiffness) {
   s.set("with", body_ref(mbd::BodyRef::ground(), "ground"));
   s.set("stiffness", num(k));
   s.set("damping", num(2.0 * std::sqrt(k * m)));
-  s.set("point", point({0, 0}, Vec3::Zero()));
+  s.set("contact_point", point({0, 0}, Vec3::Zero()));
   add(w, "contact", "C", body_target({0, 0}), s);
   Eigen::VectorXd x = w.initial_state();
   x(0) = 0.01;  // dropped from 1 cm
@@ -186,7 +186,7 @@ TEST(ContactModule, SlidingFrictionIsMuTimesNormalForce) {
   s.set("with", body_ref(mbd::BodyRef::ground(), "ground"));
   s.set("stiffness", num(k));
   s.set("friction", num(mu));
-  s.set("point", point({0, 0}, Vec3(0.0, 0.0, -depth)));  // 1 mm below the ground
+  s.set("contact_point", point({0, 0}, Vec3(0.0, 0.0, -depth)));  // 1 mm below the ground
   add(w, "contact", "C", body_target({0, 0}), s);
   Eigen::VectorXd x = w.initial_state(), qdd(1);
   x(1) = 1.0;  // sliding at 1 m/s, far above the slip velocity
@@ -198,6 +198,14 @@ TEST(ContactModule, SlidingFrictionIsMuTimesNormalForce) {
 }
 
 TEST(GravityModule, DefaultAndGivenVector) {
+  {  // no setting: the environment's standard gravity
+    mbd::World w;
+    w.add_multibody(mbd::Model(one_body("m", JointType::prismatic, Vec3::UnitZ(), 3.0)));
+    add(w, "gravity", "G", {}, Settings{});
+    Eigen::VectorXd qdd(1);
+    w.accelerations(0.0, w.initial_state(), qdd);
+    EXPECT_NEAR(qdd(0), -9.80665, 1e-12);
+  }
   mbd::World w;
   w.add_multibody(mbd::Model(one_body("m", JointType::prismatic, Vec3::UnitZ(), 3.0)));
   Settings s;

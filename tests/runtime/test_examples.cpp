@@ -14,6 +14,7 @@
 #include "scn/dsl/manifests.hpp"
 #include "scn/plugin/export.hpp"
 #include "scn/plugin/registry.hpp"
+#include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
 
 SCN_PLUGIN_DECLARE_STATIC(scn_actors);
@@ -29,6 +30,12 @@ struct Shipped {
   Shipped() {
     registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
     registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
+  }
+  dsl::ManifestRegistry manifests() const {
+    dsl::ManifestRegistry m;
+    for (const auto& a : registry.actors()) m.add_actor(*a.manifest);
+    for (const auto& f : registry.forces()) m.add_force(*f.manifest);
+    return m;
   }
   runtime::Factories factories() const {
     runtime::Factories f;
@@ -54,9 +61,7 @@ struct ExampleRun {
 
 // Loads an example with the settings' defaults from the plug-ins' manifests, as `scn run` does.
 dsl::LoadResult load_example(const Shipped& shipped, const std::string& name) {
-  dsl::ManifestRegistry manifests;
-  for (const auto& a : shipped.registry.actors()) manifests.add_actor(*a.manifest);
-  for (const auto& f : shipped.registry.forces()) manifests.add_force(*f.manifest);
+  static const dsl::ManifestRegistry manifests = shipped.manifests();
   dsl::LoadOptions lo;
   lo.stdlib_dir = source_dir() + "/stdlib";
   lo.manifests = &manifests;
@@ -69,7 +74,7 @@ ExampleRun run_example(const std::string& name, double record) {
   Shipped shipped;
   ExampleRun r;
   r.loaded = load_example(shipped, name);
-  runtime::Simulation sim(r.loaded.doc, &r.loaded.sources, shipped.factories());
+  runtime::Simulation sim(runtime::compile(r.loaded.doc, &r.loaded.sources, shipped.manifests()), shipped.factories());
   runtime::RunOptions o;
   o.record_interval = record;
   r.out = fs::temp_directory_path() / ("scn_example_" + name);
@@ -130,7 +135,7 @@ TEST(Examples, DoublePendulumSectionFiveOne) {
   // The end condition fires at the located crossing, not at the next 0.1 s poll: the last
   // sample before Actor1's end is still short of 45°, and the joint is at 45° when it ends.
   const Series s(r.out / "timeseries.csv");
-  const std::size_t ct = s.col("time"), cq = s.col("Joint0.q");
+  const std::size_t ct = s.col("time"), cq = s.col("Joint0.angle");
   ASSERT_LT(cq, s.names.size());
   double q_at_end = 0;
   for (const auto& row : s.rows) {
@@ -197,7 +202,7 @@ TEST(Examples, SameInputSameBytes) {
 TEST(Examples, ResetRunRepeatsTheFirst) {
   Shipped shipped;
   const dsl::LoadResult loaded = load_example(shipped, "double_pendulum.scn");
-  runtime::Simulation sim(loaded.doc, &loaded.sources, shipped.factories());
+  runtime::Simulation sim(runtime::compile(loaded.doc, &loaded.sources, shipped.manifests()), shipped.factories());
   std::string first, replay;
   for (std::string* into : {&first, &replay}) {
     runtime::RunOptions o;

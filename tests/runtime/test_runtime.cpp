@@ -2,6 +2,7 @@
 // plug-ins are tested on their own): compile, run, results, determinism, failures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,8 @@
 
 #include "scn/dsl/frontend.hpp"
 #include "scn/mbd/forces.hpp"
+#include "scn/dsl/manifests.hpp"
+#include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
 
 #include <hdf5.h>
@@ -148,7 +151,7 @@ const runtime::ActionResult& action(const runtime::RunResult& r, const std::stri
 
 TEST(Runtime, DoublePendulumActorsEndInThePapersOrder) {
   auto doc = load(source_dir() + "/examples/double_pendulum.scn");
-  runtime::Simulation sim(doc.doc, &doc.sources, test_factories());
+  runtime::Simulation sim(runtime::compile(doc.doc, &doc.sources, dsl::builtin_manifests()), test_factories());
   runtime::RunOptions o;
   const fs::path out = fs::temp_directory_path() / "scn_test_dp";
   o.output_dir = out.string();
@@ -165,9 +168,21 @@ TEST(Runtime, DoublePendulumActorsEndInThePapersOrder) {
   EXPECT_DOUBLE_EQ(a3.start, a1.end);  // & of both: starts when the later ends
   EXPECT_NEAR(a3.end, 45.0, 0.6);
   for (const auto& a : r.actions) EXPECT_EQ(a.outcome, scenario::ActionOutcome::kDone);
-  // The end condition fired at the located crossing: the angle equals the target there.
+  // The end condition fired at the located crossing: the angle equals the target there, and
+  // the last row of the series is taken at that end time.
   auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(summary["actions"].size(), 3u);
+  std::istringstream csv(slurp(out / "timeseries.csv"));
+  std::string header, line, last;
+  std::getline(csv, header);
+  while (std::getline(csv, line)) last = line;
+  std::vector<std::string> names, cells;
+  for (std::istringstream h(header); std::getline(h, line, ',');) names.push_back(line);
+  for (std::istringstream c(last); std::getline(c, line, ',');) cells.push_back(line);
+  const auto col = std::find(names.begin(), names.end(), "Joint0.angle") - names.begin();
+  ASSERT_LT(static_cast<std::size_t>(col), cells.size());
+  EXPECT_NEAR(std::stod(cells[0]), a3.end, 1e-7);  // 9 significant digits in the CSV
+  EXPECT_NEAR(std::stod(cells[static_cast<std::size_t>(col)]), 135.0 * M_PI / 180, 1e-6);
   EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
   EXPECT_FALSE(fs::exists(out / "summary.json.tmp"));
 }
@@ -176,7 +191,7 @@ TEST(Runtime, SameInputSameBytes) {
   auto doc = load(source_dir() + "/examples/double_pendulum.scn");
   std::string files[2][3];
   for (int k = 0; k < 2; ++k) {
-    runtime::Simulation sim(doc.doc, &doc.sources, test_factories());
+    runtime::Simulation sim(runtime::compile(doc.doc, &doc.sources, dsl::builtin_manifests()), test_factories());
     runtime::RunOptions o;
     const fs::path out = fs::temp_directory_path() / ("scn_test_det" + std::to_string(k));
     o.output_dir = out.string();
@@ -209,7 +224,7 @@ action Hold { start at 0 s  do normal  until elapsed 10 s }
   const fs::path file = fs::temp_directory_path() / "scn_blowup.scn";
   { std::ofstream(file) << text; }
   auto doc = load(file.string());
-  runtime::Simulation sim(doc.doc, &doc.sources, test_factories());
+  runtime::Simulation sim(runtime::compile(doc.doc, &doc.sources, dsl::builtin_manifests()), test_factories());
   runtime::RunOptions o;
   const fs::path out = fs::temp_directory_path() / "scn_test_blowup";
   o.output_dir = out.string();
@@ -226,7 +241,7 @@ action Hold { start at 0 s  do normal  until elapsed 10 s }
 
 TEST(Runtime, LargeTimeSeriesAlsoGoesToHdf5) {
   auto doc = load(source_dir() + "/examples/double_pendulum.scn");
-  runtime::Simulation sim(doc.doc, &doc.sources, test_factories());
+  runtime::Simulation sim(runtime::compile(doc.doc, &doc.sources, dsl::builtin_manifests()), test_factories());
   runtime::RunOptions o;
   o.record_interval = 0.01;
   o.hdf5_threshold = 10'000;  // this run records about 4500 rows of 24 values

@@ -131,7 +131,7 @@ TEST(Integrators, RestartAfterForceSwitchedOn) {
     integ->advance(1.0);
     const double tol = std::string(method).rfind("cvode", 0) == 0 || std::string(method).rfind("arkode", 0) == 0
                            ? 1e-7 : 1e-11;
-    EXPECT_NEAR(integ->state()(0), -9.81 * 0.125, tol) << method;
+    EXPECT_NEAR(integ->state()(0), -9.80665 * 0.125, tol) << method;
     EXPECT_NEAR(integ->time(), 1.0, 1e-14) << method;
   }
 }
@@ -151,7 +151,7 @@ TEST(JointLimits, PenaltyStopHoldsTheUpperLimit) {
   }
   // Energy bound on the penetration: ½kδ² ≤ m g d (the whole drop from horizontal).
   EXPECT_GT(worst, M_PI / 4);
-  EXPECT_LT(worst, M_PI / 4 + std::sqrt(2 * 1.0 * 9.81 * 0.5 / k));
+  EXPECT_LT(worst, M_PI / 4 + std::sqrt(2 * 1.0 * 9.80665 * 0.5 / k));
 }
 
 TEST(Events, WireLengthReachesTargetWhileHaulingIn) {
@@ -176,7 +176,7 @@ TEST(Events, WireLengthReachesTargetWhileHaulingIn) {
   p.damping = 0.02;
   auto& w = f.world.add_force(std::make_unique<Wire>("W1", f.world, BodyRef::ground(), Vec3(0, 0, 20),
                                                      f.world.body("block", "block"), Vec3::Zero(), p));
-  const double eps = 2000.0 * 9.81 / (4 * 1e7);
+  const double eps = 2000.0 * 9.80665 / (4 * 1e7);
   VectorXd x = f.world.initial_state();
   x(2) = 20.0 - 10.0 * (1 + eps);
   w.set_pay_rate(-0.1, 0.0);

@@ -1,6 +1,8 @@
 // Pendulum periods, energy drift, convergence order, momentum conservation.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <cstdio>
 
@@ -12,7 +14,7 @@ using Eigen::VectorXd;
 
 namespace {
 
-constexpr double kG = 9.81;
+constexpr double kG = 9.80665;  // standard gravity, mbd::Gravity's default
 
 // Period from two successive downward passes through the hanging position.
 double measured_period(WorldFixture& f, const std::string& method, double h, double amplitude) {
@@ -74,24 +76,34 @@ Drift energy_drift(const std::string& method, double h, double t_end) {
 }  // namespace
 
 TEST(DoublePendulum, EnergyDriftOverTwentySeconds) {
-  const double drop = 19.62;  // potential drop from horizontal to hanging (J)
+  const double drop = 2.0 * kG;  // potential drop from horizontal to hanging: m g (0.5 + 1.5) m (J)
   std::printf("\n  energy drift, double pendulum released horizontal, 20 s, h = 1 ms\n");
   std::printf("  %-20s %14s %14s %14s\n", "method", "max|dE| 0-10s", "max|dE| 10-20s", "E(20)-E0 (J)");
+  std::map<std::string, Drift> drift;
   for (const char* method : {"euler", "semi_implicit_euler", "rk4", "ab2", "ab3", "ab4", "hht"}) {
     const Drift d = energy_drift(method, 1e-3, 20.0);
     std::printf("  %-20s %14.3e %14.3e %14.3e\n", method, d.max_first_half, d.max_second_half, d.final_change);
-    const std::string m = method;
-    if (m == "rk4") {
-      EXPECT_LT(std::max(d.max_first_half, d.max_second_half), 1e-6 * drop);
-    }
-    if (m == "semi_implicit_euler") {
-      // Symplectic: the energy error stays bounded (reference: oscillates within about 1.4 J).
-      EXPECT_LT(std::max(d.max_first_half, d.max_second_half), 1.5);
-    }
-    if (m == "hht") {
-      EXPECT_LT(std::max(d.max_first_half, d.max_second_half), 1e-2);  // second order, no blow-up
-    }
+    drift[method] = d;
   }
+  auto worst = [&](const char* m) { return std::max(drift[m].max_first_half, drift[m].max_second_half); };
+  // RK4 keeps the energy to about 1.5e-7 J (REFERENCES.md).
+  EXPECT_LT(worst("rk4"), 1e-6 * drop);
+  // Explicit Euler feeds energy in: the error grows, and it is the largest of all.
+  EXPECT_GT(drift["euler"].final_change, 0.0);
+  EXPECT_GT(drift["euler"].max_second_half, drift["euler"].max_first_half);
+  for (const char* m : {"semi_implicit_euler", "rk4", "ab2", "ab3", "ab4", "hht"}) EXPECT_LT(worst(m), worst("euler")) << m;
+  // Adams–Bashforth: each order better than the one below at the same step.
+  EXPECT_LT(worst("ab3"), worst("ab2"));
+  EXPECT_LT(worst("ab4"), worst("ab3"));
+  // HHT-α: second order with numerical dissipation, no growth.
+  EXPECT_LT(worst("hht"), 1e-2);
+  // Symplectic Euler: an error of first order — halving the step halves it over a horizon
+  // where the trajectories stay close.
+  const Drift coarse = energy_drift("semi_implicit_euler", 1e-3, 4.0), fine = energy_drift("semi_implicit_euler", 5e-4, 4.0);
+  const double ratio = std::max(coarse.max_first_half, coarse.max_second_half) /
+                       std::max(fine.max_first_half, fine.max_second_half);
+  EXPECT_GT(ratio, 1.6);
+  EXPECT_LT(ratio, 2.5);
 }
 
 namespace {

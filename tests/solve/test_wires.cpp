@@ -11,7 +11,7 @@ using Eigen::VectorXd;
 
 namespace {
 
-constexpr double kG = 9.81;
+constexpr double kG = 9.80665;  // standard gravity, mbd::Gravity's default
 constexpr double kMass = 2000.0;   // kg
 constexpr double kEA = 1e7;        // N per part
 constexpr int kParts = 4;

@@ -49,6 +49,12 @@ void ForceAccumulator::add_joint_force(int mb, int joint, int k, double value) {
   world_->tau_(world_->v_off_[mb] + world_->models_[mb]->idx_v(joint) + k) += value;
 }
 
+void ForceAccumulator::add_actuator_force(int mb, int joint, int k, double value) {
+  const int i = world_->v_off_[mb] + world_->models_[mb]->idx_v(joint) + k;
+  world_->tau_(i) += value;
+  world_->actuation_(i) += value;
+}
+
 // ---- World ----
 
 World::World() { acc_.world_ = this; }
@@ -64,6 +70,7 @@ int World::add_multibody(const Model& model) {
   nq_ += model.nq();
   nv_ += model.nv();
   tau_input_ = VecX::Zero(nv_);
+  actuation_ = VecX::Zero(nv_);
   tau_ = VecX::Zero(nv_);
   q_ = initial_state().head(nq_);
   v_ = VecX::Zero(nv_);
@@ -135,6 +142,7 @@ void World::evaluate_forces(double t, ConstVecRef x) {
   }
   // Inputs and joint damping τ = τ_in − b·v.
   tau_ = tau_input_ - damping_.cwiseProduct(v_);
+  actuation_.setZero();
   for (auto& f : forces_) f->apply(*this, t, acc_);
 }
 
@@ -180,6 +188,7 @@ void World::generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F)
     for (auto& f : d.fext) f.setZero();
   }
   tau_ = tau_input_ - damping_.cwiseProduct(v_);
+  actuation_.setZero();
   for (auto& f : forces_) f->apply(*this, t, acc_);
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];

@@ -47,6 +47,7 @@ class PinnedBehaviour final : public ActorBehaviour {
   PinnedBehaviour(std::shared_ptr<Library> lib, std::unique_ptr<ActorBehaviour> inner, std::string kind,
                   std::string origin)
       : lib_(std::move(lib)), inner_(std::move(inner)), kind_(std::move(kind)), origin_(std::move(origin)) {}
+  const ActorBehaviour& inner() const { return *inner_; }
 
  private:
   template <class F>
@@ -330,6 +331,13 @@ mbd::ForceElement& unwrap(mbd::ForceElement& element) {
 const mbd::ForceElement& unwrap(const mbd::ForceElement& element) {
   if (const auto* p = dynamic_cast<const PinnedForce*>(&element)) return p->inner();
   return element;
+}
+
+std::optional<double> observable(const ActorBehaviour& behaviour, std::string_view name) {
+  const ActorBehaviour* b = &behaviour;
+  if (const auto* p = dynamic_cast<const PinnedBehaviour*>(b)) b = &p->inner();
+  if (const auto* src = dynamic_cast<const ObservableSource*>(b)) return src->observable(name);
+  return std::nullopt;
 }
 
 std::optional<double> observable(const mbd::ForceElement& element, std::string_view name) {

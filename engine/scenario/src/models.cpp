@@ -1,5 +1,7 @@
 #include "scn/scenario/models.hpp"
 
+#include "scn/scenario/condition.hpp"
+
 #include <algorithm>
 #include <ostream>
 
@@ -435,18 +437,6 @@ Supervisor::Supervisor(const ScenarioPlan& plan, ScenarioHost& host)
       outcome_(plan.actions.size(), ActionOutcome::kNotStarted),
       guard_fired_(plan.guards.size(), false) {}
 
-bool Supervisor::can_still_fire(const TriggerExpr& e) const {
-  switch (e.kind) {
-    case TriggerExpr::Kind::kTime: return true;  // fires at its time
-    case TriggerExpr::Kind::kAction: return outcome_[static_cast<std::size_t>(e.ref)] != ActionOutcome::kInterrupted;
-    case TriggerExpr::Kind::kGuard: return true;  // a guard may fire at any time
-    case TriggerExpr::Kind::kAll:
-      return std::all_of(e.args.begin(), e.args.end(), [&](const TriggerExpr& a) { return can_still_fire(a); });
-    case TriggerExpr::Kind::kAny:
-      return std::any_of(e.args.begin(), e.args.end(), [&](const TriggerExpr& a) { return can_still_fire(a); });
-  }
-  return false;
-}
 
 void Supervisor::delta_ext(Time e) {
   const Time t = last_time() + e;
@@ -481,12 +471,8 @@ void Supervisor::delta_ext(Time e) {
     return;
   }
   // Without a stop condition the scenario ends when every action has ended or can never start.
-  bool live = false;
-  for (std::size_t i = 0; i < plan_.actions.size() && !live; ++i) {
-    if (outcome_[i] == ActionOutcome::kDone || outcome_[i] == ActionOutcome::kInterrupted) continue;
-    live = can_still_fire(plan_.actions[i].trigger);
-  }
-  if (!live) {
+  // (the rule `all done` uses too: scenario/condition.hpp)
+  if (all_done(plan_, outcome_)) {
     reason_ = Reason::kAllEnded;
     sigma_ = 0.0;
   } else {

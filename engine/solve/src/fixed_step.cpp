@@ -43,7 +43,32 @@ void FixedStep::do_events_changed() {
 void FixedStep::save() {
   t0_ = t_;
   x0_ = x_;
+  have_f_ = false;
   on_save();
+}
+
+void FixedStep::step_derivatives() {
+  if (have_f_) return;
+  sys_.rhs(t0_, x0_, f0_);
+  sys_.rhs(t_, x_, f1_);
+  stats_.rhs_evaluations += 2;
+  have_f_ = true;
+}
+
+void FixedStep::do_dense_output(double t, VecRef x) {
+  const double tol = 1e-9 * std::max(1.0, std::abs(t_));
+  if (t < t0_ - tol || t > t_ + tol) {
+    std::ostringstream s;
+    s << name() << ": dense output at t = " << t << " is outside the last step [" << t0_ << ", " << t_ << "]";
+    throw IntegratorError(s.str());
+  }
+  if (t >= t_) {
+    x = x_;
+    return;
+  }
+  step_derivatives();
+  interpolate(t);
+  x = xi_;
 }
 
 void FixedStep::restore() {
@@ -96,30 +121,32 @@ AdvanceResult FixedStep::do_advance(double t_out) {
     else step(h);
     ++stats_.steps;
     if (std::abs(t_ - t_out) <= snap) t_ = t_out;
-    if (num_events() == 0) continue;
+    if (num_events() == 0) {
+      step_accepted(t0_, t_);
+      continue;
+    }
     int fired = -1;
     double t_event = t_;
-    bool have_f = false;
     for (int i = 0; i < num_events(); ++i) {
       gnew_[i] = eval_event(i, t_, x_);
       if (!crosses(gprev_[i], gnew_[i], event(i).direction)) continue;
-      if (!have_f) {
-        sys_.rhs(t0_, x0_, f0_);
-        sys_.rhs(t_, x_, f1_);
-        stats_.rhs_evaluations += 2;
-        have_f = true;
-      }
+      step_derivatives();
       const double te = locate(i, t0_, gprev_[i], t_, gnew_[i]);
       if (fired < 0 || te < t_event) { fired = i; t_event = te; }
     }
     if (fired < 0) {
       std::swap(gprev_, gnew_);
+      step_accepted(t0_, t_);
       continue;
     }
     const double h_event = t_event - t0_;
     restore();
-    if (h_event > 0.0) event_step(h_event);
+    if (h_event > 0.0) {
+      save();
+      event_step(h_event);
+    }
     t_ = t_event;
+    if (h_event > 0.0) step_accepted(t0_, t_);
     for (int i = 0; i < num_events(); ++i) gprev_[i] = eval_event(i, t_, x_);
     gprev_[fired] = 0.0;
     return {t_, fired};

@@ -27,12 +27,17 @@ class FixedStep : public Integrator {
   void do_reset() final;
   void do_events_changed() final;
   AdvanceResult do_advance(double t_out) final;
+  void do_dense_output(double t, VecRef x) final;
+  Family family() const final { return Family::fixed_step; }
+  /// Derivatives at both ends of the last step (for the Hermite interpolant), once per step.
+  void step_derivatives();
   void save();
   void restore();
   void interpolate(double t);
   double locate(int i, double ta, double ga, double tb, double gb);
 
   double t0_ = 0.0;
+  bool have_f_ = false;  // f0_, f1_ belong to the last step
   VecX x0_, f0_, f1_, xi_;
   std::vector<double> gprev_, gnew_;
 };

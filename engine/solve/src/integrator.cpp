@@ -54,6 +54,11 @@ AdvanceResult Integrator::advance(double t_out) {
   return do_advance(t_out);
 }
 
+void Integrator::dense_output(double t, VecRef x) {
+  if (x.size() != sys_.nx()) throw IntegratorError(name_ + ": dense output needs a state of size nx");
+  do_dense_output(t, x);
+}
+
 IntegratorOptions parse_options(const std::map<std::string, double>& values) {
   IntegratorOptions o;
   static const char* kValid = "step, rtol, atol, max_step, alpha, event_tol, newton_tol, max_newton";

@@ -26,6 +26,7 @@ SundialsIntegrator::SundialsIntegrator(std::string name, Kind kind, DynamicSyste
                                        const IntegratorOptions& opt)
     : Integrator(std::move(name), sys, opt), kind_(kind) {
   y_ = N_VNew_Serial(sys.nx(), ctx_);
+  dky_ = N_VNew_Serial(sys.nx(), ctx_);
   if (kind_ == Kind::cvode_bdf || kind_ == Kind::cvode_adams || kind_ == Kind::arkode_dirk) {
     A_ = SUNDenseMatrix(sys.nx(), sys.nx(), ctx_);
     LS_ = SUNLinSol_Dense(y_, A_, ctx_);
@@ -41,6 +42,7 @@ SundialsIntegrator::~SundialsIntegrator() {
   if (LS_) SUNLinSolFree(LS_);
   if (A_) SUNMatDestroy(A_);
   if (y_) N_VDestroy(y_);
+  if (dky_) N_VDestroy(dky_);
 }
 
 int SundialsIntegrator::rhs_fn(double t, N_Vector y, N_Vector ydot, void* user) {
@@ -130,41 +132,75 @@ void SundialsIntegrator::init_roots() {
   }
 }
 
-AdvanceResult SundialsIntegrator::do_advance(double t_out) {
-  double t = t_;
-  int flag = 0;
+int SundialsIntegrator::one_step(double t_out, double& t) {
   const std::string& who = name();
+  int flag = 0;
   switch (kind_) {
     case Kind::cvode_bdf:
     case Kind::cvode_adams:
       check(CVodeSetStopTime(mem_, t_out), who, "CVodeSetStopTime");
-      flag = CVode(mem_, t_out, y_, &t, CV_NORMAL);
+      flag = CVode(mem_, t_out, y_, &t, CV_ONE_STEP);
       check(flag, who, "CVode");
       if (flag == CV_ROOT_RETURN) CVodeGetRootInfo(mem_, found_.data());
       break;
     case Kind::arkode_erk:
       check(ERKStepSetStopTime(mem_, t_out), who, "ERKStepSetStopTime");
-      flag = ERKStepEvolve(mem_, t_out, y_, &t, ARK_NORMAL);
+      flag = ERKStepEvolve(mem_, t_out, y_, &t, ARK_ONE_STEP);
       check(flag, who, "ERKStepEvolve");
       if (flag == ARK_ROOT_RETURN) ERKStepGetRootInfo(mem_, found_.data());
       break;
     case Kind::arkode_dirk:
       check(ARKStepSetStopTime(mem_, t_out), who, "ARKStepSetStopTime");
-      flag = ARKStepEvolve(mem_, t_out, y_, &t, ARK_NORMAL);
+      flag = ARKStepEvolve(mem_, t_out, y_, &t, ARK_ONE_STEP);
       check(flag, who, "ARKStepEvolve");
       if (flag == ARK_ROOT_RETURN) ARKStepGetRootInfo(mem_, found_.data());
       break;
   }
-  ++stats_.steps;
-  t_ = t;
-  x_ = Eigen::Map<const VecX>(N_VGetArrayPointer(y_), sys_.nx());
-  sys_.project(x_);
-  const bool root = (flag == CV_ROOT_RETURN) || (flag == ARK_ROOT_RETURN);
-  if (root) {
-    for (int i = 0; i < num_events(); ++i)
-      if (found_[i] != 0) return {t_, i};
+  return flag;
+}
+
+AdvanceResult SundialsIntegrator::do_advance(double t_out) {
+  // One internal step at a time, so that every accepted step is observed with the solver's
+  // own interpolant valid over it; the stop time makes the last step land on t_out. The
+  // trajectory is the same as one call in normal mode with that stop time.
+  for (;;) {
+    double t = t_;
+    const int flag = one_step(t_out, t);
+    ++stats_.steps;
+    t_step0_ = t_;
+    t_ = t;
+    x_ = Eigen::Map<const VecX>(N_VGetArrayPointer(y_), sys_.nx());
+    sys_.project(x_);
+    step_accepted(t_step0_, t_);
+    const bool root = (flag == CV_ROOT_RETURN) || (flag == ARK_ROOT_RETURN);
+    if (root) {
+      for (int i = 0; i < num_events(); ++i)
+        if (found_[i] != 0) return {t_, i};
+    }
+    if (t_ >= t_out) return {t_, -1};
   }
-  return {t_, -1};
+}
+
+void SundialsIntegrator::do_dense_output(double t, VecRef x) {
+  const std::string& who = name();
+  if (t >= t_) {
+    x = x_;
+    return;
+  }
+  int flag = 0;
+  switch (kind_) {
+    case Kind::cvode_bdf:
+    case Kind::cvode_adams: flag = CVodeGetDky(mem_, t, 0, dky_); break;
+    case Kind::arkode_erk: flag = ERKStepGetDky(mem_, t, 0, dky_); break;
+    case Kind::arkode_dirk: flag = ARKStepGetDky(mem_, t, 0, dky_); break;
+  }
+  if (flag < 0) {
+    std::ostringstream s;
+    s << who << ": dense output at t = " << t << " is outside the last step [" << t_step0_ << ", " << t_ << "]";
+    throw IntegratorError(s.str());
+  }
+  x = Eigen::Map<const VecX>(N_VGetArrayPointer(dky_), sys_.nx());
+  sys_.project(x);
 }
 
 }  // namespace scn::solve::detail

@@ -23,11 +23,16 @@ class SundialsIntegrator final : public Integrator {
   void do_reset() override;
   void do_events_changed() override;
   AdvanceResult do_advance(double t_out) override;
+  void do_dense_output(double t, VecRef x) override;
+  Family family() const override { return Family::adaptive; }
   void init_roots();
+  /// One internal step towards t_out (stop time set): the solver's flag.
+  int one_step(double t_out, double& t);
 
   Kind kind_;
   SunContext ctx_;
-  N_Vector y_ = nullptr;
+  N_Vector y_ = nullptr, dky_ = nullptr;
+  double t_step0_ = 0.0;  // start of the last accepted internal step
   SUNMatrix A_ = nullptr;
   SUNLinearSolver LS_ = nullptr;
   void* mem_ = nullptr;

@@ -116,8 +116,8 @@ struct ForceModule {
 struct Integrator {
   std::string method = "rk4";
   double step = 1e-3;          // [s]
-  double rtol = 1e-6;
-  double atol = 1e-9;
+  double poll = 0.1;           // the actors' unit time step Δt: Act() and Check() every poll [s]
+  std::optional<double> rtol, atol;  // adaptive methods; absent: the integrators' defaults
   SourceLoc loc;
 };
 

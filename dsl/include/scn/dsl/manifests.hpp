@@ -1,6 +1,7 @@
 #pragma once
-// Registry of actor-kind and force-module manifests. The built-in kinds are filled in by
-// `builtin_manifests()`; the plug-in host will add the ones its libraries provide.
+// Registry of actor-kind and force-module manifests. `builtin_manifests()` holds the shipped
+// plug-ins' manifests (the same declarations the plug-ins return); the plug-in host adds the
+// ones its libraries provide.
 #include <map>
 #include <string>
 #include <vector>
@@ -18,7 +19,8 @@ class ManifestRegistry {
   const plugin::ForceModuleManifest* force(const std::string& name) const;
   std::vector<std::string> actor_names() const;
   std::vector<std::string> force_names() const;
-  // Observables provided on a target kind by any registered actor kind.
+  // Observables of a target kind: its intrinsic ones (scn/plugin/observables.hpp), then those
+  // actor kinds and force modules on that kind declare.
   std::vector<plugin::ObservableSpec> observables(plugin::TargetKind target) const;
 
  private:
@@ -26,7 +28,7 @@ class ManifestRegistry {
   std::map<std::string, plugin::ForceModuleManifest> forces_;
 };
 
-// joint, wire, body, normal actors; gravity, damper, contact, spring_damper modules.
+// The shipped kinds: joint, wire, body, normal actors; gravity, damper, contact, spring_damper.
 ManifestRegistry builtin_manifests();
 
 }  // namespace scn::dsl

@@ -1,45 +1,31 @@
 #pragma once
-// The runtime: compiles a checked .scn document into the engine's structures and runs it.
+// The runtime: runs a RunSpec (run_spec.hpp; compile.hpp makes one from a .scn document).
 //
-//   dsl::Document ──compile──▶ mbd::World (multibodies, wires, force modules from plug-ins,
-//                               initial state)
-//                 ──compile──▶ scenario::ScenarioPlan (actions, guards, stop) + WorldHost
-//   Runner(overall DEVS model) over WorldHost ──▶ results folder
+//   RunSpec ──build──▶ Plant: World (multibodies, wires, force modules from plug-ins), the
+//                      environment, named entities, initial state            (plant.cpp)
+//           ──build──▶ Host: actor behaviours, conditions armed as state events (host.cpp)
+//   Runner(overall DEVS model) over the Host ──▶ results folder (engine/io)   (run.cpp)
 //
-// The WorldHost implements the scenario's ScenarioHost over the World and its integrator:
-// Act() and Check() go to the actor kinds' behaviours, every `until`, guard and stop
-// condition is armed as state events so that it fires at the located crossing, and the
-// recorder samples the plant at exact times.
-//
-// Results (all written under a temporary name, then renamed, also when a run fails):
-//   timeseries.csv   time, joints, bodies, wires, actor phases at the record rate
-//   timeseries.h5    the same as /timeseries (rows × columns), when large or asked for
-//   events.jsonl     one JSON object per actor transition: {"t", "actor", "from", "to"}
-//   summary.json     end reason, each action's start/end/outcome, wire maxima, statistics
-//   timing.json      wall time and speed (the only file that differs between equal runs)
-
+// Results (each streamed or written under a temporary name, renamed when complete; a folder
+// never holds files of two runs):
+//   timeseries.csv   time, then every joint, body, wire and actor state, at the record rate,
+//                    columns named as the language names observables; units in timeseries.json
+//   timeseries.h5    the same as /timeseries, when large or asked for
+//   events.jsonl     the transitions that matter: armed, start, end (outcome), guard fired,
+//                    interrupt, stop (Δt polls only with RunOptions::log_polls)
+//   summary.json     end reason, actions, guards, per-wire tension extrema and slack episodes
+//   timing.json      wall time and profile (the only file that differs between equal runs)
 #include <atomic>
+#include <cstdint>
 #include <functional>
-#include <iosfwd>
 #include <memory>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "scn/dsl/ir.hpp"
-#include "scn/mbd/world.hpp"
-#include "scn/plugin/api.hpp"
-#include "scn/scenario/models.hpp"
+#include "scn/runtime/run_spec.hpp"
 
 namespace scn::runtime {
-
-/// A document that cannot be turned into a runnable model; the message names the element
-/// and its source position.
-class CompileError final : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// A run that failed numerically or in a plug-in; the message names the time, the element
 /// involved and a likely cause.
@@ -61,12 +47,13 @@ struct Factories {
 
 struct RunOptions {
   std::string output_dir;           // empty: write nothing
-  double record_interval = 0.1;     // [s]
+  double record_interval = 0.1;     // [s], > 0
   double until = devs::kInfinity;   // end time [s]
   bool progress = false;            // one status line on stderr
   bool hdf5 = false;                // also write timeseries.h5 (always when large)
-  std::size_t hdf5_threshold = 1'000'000;  // values in the time series above which HDF5 is written
-  const std::atomic<bool>* interrupt = nullptr;  // set (e.g. by Ctrl-C) to stop cleanly
+  std::uint64_t hdf5_threshold = 1'000'000;  // values in the time series above which HDF5 is written
+  bool log_polls = false;           // also log every Δt poll (ACT ↔ CHECK) in events.jsonl
+  const std::atomic<int>* interrupt = nullptr;  // non-zero (the signal number) stops cleanly
 };
 
 struct ActionResult {
@@ -77,8 +64,11 @@ struct ActionResult {
 
 struct WireResult {
   std::string name;
-  double max_tension = 0;           // total over the parts [N]
-  double time_of_max = 0;           // [s]
+  double max_tension = 0, time_of_max = 0;  // total over the parts [N], [s]
+  double min_tension = 0, time_of_min = 0;
+  int slack_episodes = 0;            // times the wire went from carrying force to none
+  double slack_seconds = 0;          // total time without force [s]
+  double first_slack = -1;           // [s]; −1: never slack
 };
 
 struct RunResult {
@@ -88,39 +78,36 @@ struct RunResult {
   double end_time = 0;
   std::vector<ActionResult> actions;
   std::vector<WireResult> wires;
+  std::vector<std::pair<std::string, int>> guard_firings;
   std::uint64_t integrator_steps = 0, rhs_evaluations = 0, devs_events = 0, devs_transitions = 0,
                 samples = 0;
   double wall_seconds = 0;
 };
 
-class WorldHost;
+class Host;
 
 class Simulation {
  public:
-  /// Compiles the document (which must outlive the simulation); throws CompileError with
-  /// positions taken from `sources` (may be null).
-  Simulation(const dsl::Document& doc, const dsl::SourceSet* sources, const Factories& factories);
+  /// Builds the plant and the scenario; throws CompileError naming the element.
+  Simulation(RunSpec spec, const Factories& factories);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  /// Runs to the end (or options.until); never throws for a failed run: the result says why.
+  /// Runs to the end (or options.until); never throws for a failed run: the result says why,
+  /// and the results written so far are kept.
   RunResult run(const RunOptions& options);
-  /// Back to the initial state: the World, the actors' behaviours and the scenario are built
-  /// again from the document, so the next run() replays the first exactly.
+  /// Back to the initial state, so the next run() replays the first exactly.
   void reset();
 
   [[nodiscard]] mbd::World& world();
   [[nodiscard]] const scenario::ScenarioPlan& plan() const;
+  [[nodiscard]] const RunSpec& spec() const { return spec_; }
 
  private:
-  const dsl::Document& doc_;
-  const dsl::SourceSet* sources_;
+  RunSpec spec_;
   Factories factories_;
-  std::unique_ptr<WorldHost> host_;
+  std::unique_ptr<Host> host_;
 };
-
-/// Writes `text` to path atomically (temporary file, then rename).
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace scn::runtime

@@ -8,7 +8,8 @@ namespace scn::mbd {
 /// centre of mass. Potential energy V = −Σ m_i g·c_i.
 class Gravity final : public ForceElement {
  public:
-  explicit Gravity(Vec3 g = Vec3(0.0, 0.0, -9.81), std::string name = "gravity")
+  /// Standard gravity g0 = 9.80665 m/s² by default.
+  explicit Gravity(Vec3 g = Vec3(0.0, 0.0, -9.80665), std::string name = "gravity")
       : ForceElement(std::move(name)), g_(g) {}
   const Vec3& g() const { return g_; }
 

@@ -114,6 +114,23 @@ inline Mat6 spatial_inertia(double mass, const Vec3& com, const Mat3& inertia_co
   return I;
 }
 
+/// The translated inertia [A − B r̂ + r̂ Tᵀ, T; Tᵀ, C], T = B + r̂C, from the rotated blocks
+/// of N = [A B; Bᵀ C] (A, C symmetric): the translation half of the transforms below.
+[[gnu::always_inline]] inline void translate_inertia_blocks(const Mat3& A, const Mat3& B, const Mat3& C, const Vec3& r,
+                                                            Mat6& out) {
+  // T = B + r̂ C (column-wise r × c_j).
+  Mat3 T;
+  for (int j = 0; j < 3; ++j) T.col(j) = B.col(j) + r.cross(C.col(j));
+  // A − B r̂: row i of B r̂ is (b_i × r)ᵀ.  r̂ Tᵀ: column j is r × (row j of T)ᵀ.
+  Mat3 TL;
+  for (int i = 0; i < 3; ++i) TL.row(i) = A.row(i) - B.row(i).cross(r.transpose());
+  for (int j = 0; j < 3; ++j) TL.col(j) += r.cross(T.row(j).transpose());
+  out.topLeftCorner<3, 3>() = TL;
+  out.topRightCorner<3, 3>() = T;
+  out.bottomLeftCorner<3, 3>() = T.transpose();
+  out.bottomRightCorner<3, 3>() = C;
+}
+
 /// Xᵀ M X for a symmetric 6×6 M (articulated or composite inertia carried from child B to
 /// parent A), with X = B_X_A. Block form X = diag(E, E)·[1 0; −r̂ 1]; with N = [A B; Bᵀ C] the
 /// rotated blocks (A, C symmetric) and T = B + r̂C the result is [A − B r̂ + r̂ Tᵀ, T; Tᵀ, C].
@@ -131,17 +148,7 @@ inline Mat6 transform_inertia_to_parent(const Transform& X, const Mat6& M) {
   Mat3 C;
   C.noalias() = E.transpose() * Y;
   Mat6 out;
-  // T = B + r̂ C (column-wise r × c_j).
-  Mat3 T;
-  for (int j = 0; j < 3; ++j) T.col(j) = B.col(j) + r.cross(C.col(j));
-  // A − B r̂: row i of B r̂ is (b_i × r)ᵀ.  r̂ Tᵀ: column j is r × (row j of T)ᵀ.
-  Mat3 TL;
-  for (int i = 0; i < 3; ++i) TL.row(i) = A.row(i) - B.row(i).cross(r.transpose());
-  for (int j = 0; j < 3; ++j) TL.col(j) += r.cross(T.row(j).transpose());
-  out.topLeftCorner<3, 3>() = TL;
-  out.topRightCorner<3, 3>() = T;
-  out.bottomLeftCorner<3, 3>() = T.transpose();
-  out.bottomRightCorner<3, 3>() = C;
+  translate_inertia_blocks(A, B, C, r, out);
   return out;
 }
 
@@ -166,15 +173,7 @@ inline void transform_inertia_revolute(double c, double s, const Vec3& r, const 
   const Mat3 A = rotate_about_z(M.topLeftCorner<3, 3>(), c, s);
   const Mat3 B = rotate_about_z(M.topRightCorner<3, 3>(), c, s);
   const Mat3 C = rotate_about_z(M.bottomRightCorner<3, 3>(), c, s);
-  Mat3 T;
-  for (int j = 0; j < 3; ++j) T.col(j) = B.col(j) + r.cross(C.col(j));
-  Mat3 TL;
-  for (int i = 0; i < 3; ++i) TL.row(i) = A.row(i) - B.row(i).cross(r.transpose());
-  for (int j = 0; j < 3; ++j) TL.col(j) += r.cross(T.row(j).transpose());
-  out.topLeftCorner<3, 3>() = TL;
-  out.topRightCorner<3, 3>() = T;
-  out.bottomLeftCorner<3, 3>() = T.transpose();
-  out.bottomRightCorner<3, 3>() = C;
+  translate_inertia_blocks(A, B, C, r, out);
 }
 
 /// Rotation about z by angle a (rad), active: maps child coordinates to parent coordinates.

@@ -46,6 +46,8 @@ class ForceAccumulator final {
   void add_internal_wrench(BodyRef b, const Vec6& f);
   /// Generalized force on velocity coordinate k of a joint (N·m or N).
   void add_joint_force(int multibody, int joint, int k, double value);
+  /// The same, applied by the joint's drive: counted in World::joint_effort as well.
+  void add_actuator_force(int multibody, int joint, int k, double value);
 
  private:
   friend class World;
@@ -123,6 +125,12 @@ class World final {
   void set_joint_input(int mb, int joint, int k, double value);
   double joint_input(int mb, int joint, int k) const;
   void clear_joint_inputs();
+  /// The effort the joint's drive applies on coordinate k at the last evaluation: the input
+  /// plus actuator forces (N·m or N). Damping, limits and other elements are not included.
+  double joint_effort(int mb, int joint, int k = 0) const {
+    const int i = v_off_[mb] + models_[mb]->idx_v(joint) + k;
+    return tau_input_(i) + actuation_(i);
+  }
 
   // ---- evaluation ----
   /// Kinematics and force elements at (t, x): afterwards data(), observables and every
@@ -170,6 +178,7 @@ class World final {
   int nq_ = 0, nv_ = 0;
   VecX tau_input_;   ///< joint inputs, size nv
   VecX tau_;         ///< inputs + damping + element joint forces, size nv
+  VecX actuation_;   ///< actuator forces of the last evaluation, size nv
   VecX q_, v_;       ///< last evaluated state
   VecX damping_;     ///< joint damping per velocity coordinate
   ForceAccumulator acc_;

@@ -117,5 +117,7 @@ const mbd::ForceElement& unwrap(const mbd::ForceElement& element);
 /// An observable of a force element that implements ObservableSource (after unwrap); nullopt
 /// when it does not report that name.
 std::optional<double> observable(const mbd::ForceElement& element, std::string_view name);
+/// The same for an actor behaviour that implements ObservableSource (through the host's wrapper).
+std::optional<double> observable(const ActorBehaviour& behaviour, std::string_view name);
 
 }  // namespace scn::plugin

@@ -248,7 +248,6 @@ class Supervisor final : public devs::Atomic {
   void delta_ext(Time e) override;
   void output() override { control.emit(Control::kStop); }
   Time ta() const override { return sigma_; }
-  bool can_still_fire(const TriggerExpr& e) const;
   ScenarioPlan plan_;
   ScenarioHost& host_;
   std::vector<ActionOutcome> outcome_;

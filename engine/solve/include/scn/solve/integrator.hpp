@@ -64,6 +64,12 @@ struct AdvanceResult {
   bool event_fired() const { return event >= 0; }
 };
 
+/// Whether a method takes fixed steps of `step` or adapts its step to tolerances.
+enum class Family { fixed_step, adaptive };
+
+/// Called after every accepted step [t0, t1]; dense_output() is valid on that interval.
+using StepObserver = std::function<void(double t0, double t1)>;
+
 struct IntegratorStats {
   long steps = 0;
   long rhs_evaluations = 0;
@@ -86,6 +92,14 @@ class Integrator {
   void set_events(std::vector<StateEvent> events);
   /// Advances until t_out or the first event, whichever comes first.
   AdvanceResult advance(double t_out);
+  /// Observes every accepted step (recording from dense output, extrema per step); the
+  /// observer must not change the system. Empty: none.
+  void set_step_observer(StepObserver observer) { observer_ = std::move(observer); }
+  /// The state at t within the last accepted step [t0, t1] (cubic Hermite interpolant of the
+  /// step for fixed-step methods, the method's own interpolant for SUNDIALS). Reading it
+  /// never changes the trajectory. Throws IntegratorError outside the step.
+  void dense_output(double t, VecRef x);
+  virtual Family family() const = 0;
 
   double time() const { return t_; }
   const VecX& state() const { return x_; }
@@ -97,6 +111,10 @@ class Integrator {
   double eval_event(int i, double t, ConstVecRef x) const { return events_[i].g(t, x); }
   int num_events() const { return static_cast<int>(events_.size()); }
   const StateEvent& event(int i) const { return events_[i]; }
+  /// Derived classes call this after each accepted step.
+  void step_accepted(double t0, double t1) {
+    if (observer_) observer_(t0, t1);
+  }
 
   DynamicSystem& sys_;
   IntegratorOptions opt_;
@@ -108,7 +126,9 @@ class Integrator {
   virtual void do_reset() = 0;
   virtual void do_events_changed() {}
   virtual AdvanceResult do_advance(double t_out) = 0;
+  virtual void do_dense_output(double t, VecRef x) = 0;
   std::string name_;
+  StepObserver observer_;
   std::vector<StateEvent> events_;
   bool started_ = false;
 };

@@ -1,0 +1,137 @@
+#include "scn/plugins/shipped_manifests.hpp"
+
+#include "scn/plugin/spec.hpp"
+
+namespace scn::plugins {
+
+using namespace plugin;
+namespace d = plugin::dim;
+
+ActorManifest joint_actor_manifest() {
+  ActorManifest m;
+  m.name = "joint";
+  m.target = TargetKind::joint;
+  m.description = "drives a joint coordinate at a rate, or to a target position, through a PID controller";
+  m.settings = {
+      quantity("rate", d::time.pow(-1)).per_coordinate().required().describe("coordinate rate setpoint"),
+      quantity("target", d::none).per_coordinate().describe("position to drive to at |rate| and hold; ends the action"),
+      quantity("tolerance", d::none).per_coordinate().default_value(1e-3).min(0.0)
+          .describe("|position − target| that ends the action"),
+      quantity("kp", d::none).default_value(1.0).min(0.0).describe("proportional gain, times M·ω²"),
+      quantity("ki", d::none).default_value(0.5).min(0.0).describe("integral gain, times M·ω³ (set 0 for a joint whose load swings on a wire: the hold torque taken at engagement carries the static load, and an integral loop can go unstable)"),
+      quantity("kd", d::none).default_value(2.0).min(0.0).describe("derivative gain, times M·ω"),
+      quantity("bandwidth", d::time.pow(-1)).default_value(10.0).min(0.0).describe("controller frequency ω"),
+      symbol("at_end", {"hold", "release"}).describe("hold the final position (default) or release the joint"),
+  };
+  m.driven_observable = "position";
+  m.rate_setting = "rate";
+  return m;
+}
+
+ActorManifest wire_actor_manifest() {
+  ActorManifest m;
+  m.name = "wire";
+  m.target = TargetKind::wire;
+  m.description = "pays a wire in (negative rate) or out (positive) towards a length";
+  m.settings = {
+      quantity("rate", d::velocity).required().describe("pay-out rate of the unstretched length"),
+      symbol("type", {"wire", "spring"}).describe("a wire goes slack in compression, a spring does not"),
+      quantity("length", d::length).min(0.0).describe("target unstretched length; ends the action"),
+  };
+  m.driven_observable = "length";
+  m.rate_setting = "rate";
+  return m;
+}
+
+ActorManifest body_actor_manifest() {
+  ActorManifest m;
+  m.name = "body";
+  m.target = TargetKind::body;
+  m.description = "applies a force and torque to a body, or switches a force module on, while the action runs";
+  m.settings = {
+      vector3("force", d::force).describe("force at the centre of mass, world axes"),
+      vector3("torque", d::torque).describe("couple, world axes"),
+      reference("module").describe("a force module to switch on while the action runs"),
+  };
+  return m;
+}
+
+ActorManifest normal_actor_manifest() {
+  ActorManifest m;
+  m.name = "normal";
+  m.target = TargetKind::none;
+  m.description = "does nothing; waits or collects triggers";
+  return m;
+}
+
+ForceModuleManifest gravity_module_manifest() {
+  ForceModuleManifest m;
+  m.name = "gravity";
+  m.target = TargetKind::none;
+  m.description = "uniform gravity on every body, F = m·g at the centre of mass";
+  m.settings = {vector3("g", d::acceleration)
+                    .describe("gravity vector, world axes (default [0, 0, -g], g = 9.80665 m/s^2 or the model's)")};
+  return m;
+}
+
+ForceModuleManifest damper_module_manifest() {
+  ForceModuleManifest m;
+  m.name = "damper";
+  m.target = TargetKind::body;
+  m.description = "linear and quadratic damping of a body's translation and rotation";
+  m.settings = {
+      quantity("linear", d::damping).required().min(0.0).describe("c: F = −c·v (N·s/m)"),
+      quantity("angular", d::torque * d::time / d::angle).default_value(0.0).min(0.0)
+          .describe("c_r: n = −c_r·ω (N·m·s/rad)"),
+      quantity("quadratic", d::mass / d::length).default_value(0.0).min(0.0)
+          .describe("c₂: F = −c₂·|v|·v (N·s²/m²)"),
+      quantity("angular_quadratic", d::inertia / d::angle.pow(2)).default_value(0.0).min(0.0)
+          .describe("c_r2: n = −c_r2·|ω|·ω (N·m·s²/rad²)"),
+  };
+  return m;
+}
+
+ForceModuleManifest contact_module_manifest() {
+  ForceModuleManifest m;
+  m.name = "contact";
+  m.target = TargetKind::body;
+  m.description = "penalty contact of a body's points or box against the ground or a support body, with friction";
+  m.settings = {
+      reference("with").required().describe("'ground', or the support body (its box top face is the plane)"),
+      quantity("stiffness", d::stiffness).required().min(0.0).describe("k per contact point (N/m)"),
+      quantity("damping", d::damping).default_value(0.0).min(0.0).describe("c per contact point (N·s/m)"),
+      quantity("friction", d::none).default_value(0.3).min(0.0).describe("Coulomb coefficient μ"),
+      reference("contact_point").describe("one contact point Body.point (default: the corners of the body's box)"),
+      quantity("height", d::length).default_value(0.0).describe("offset of the plane along its normal"),
+      quantity("slip_velocity", d::velocity).default_value(0.01).min(1e-9)
+          .describe("sliding speed below which friction is proportional to speed"),
+  };
+  m.observables = {observable("contact_force", d::force, "total normal contact force on the body")};
+  return m;
+}
+
+ForceModuleManifest spring_damper_module_manifest() {
+  ForceModuleManifest m;
+  m.name = "spring_damper";
+  m.target = TargetKind::none;
+  m.description = "linear spring and damper between two body points";
+  m.settings = {
+      reference("from").required().describe("point a, Body.point"),
+      reference("to").required().describe("point b, Body.point"),
+      quantity("stiffness", d::stiffness).required().min(0.0).describe("k (N/m)"),
+      quantity("damping", d::damping).default_value(0.0).min(0.0).describe("c (N·s/m)"),
+      quantity("length", d::length).default_value(0.0).min(0.0).describe("rest length L (m)"),
+  };
+  return m;
+}
+
+std::vector<ActorManifest> shipped_actor_manifests() {
+  return {joint_actor_manifest(), wire_actor_manifest(), body_actor_manifest(), normal_actor_manifest()};
+}
+
+std::vector<ForceModuleManifest> shipped_force_manifests() {
+  return {gravity_module_manifest(), damper_module_manifest(), contact_module_manifest(),
+          spring_damper_module_manifest()};
+}
+
+}  // namespace scn::plugins

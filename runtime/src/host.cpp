@@ -1,0 +1,318 @@
+#include "host.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "scn/io/files.hpp"
+
+namespace scn::runtime {
+
+using scenario::ActionIndex;
+using scenario::ActionOutcome;
+using scenario::Condition;
+using scenario::EventHit;
+using io::format_number;
+
+Host::Host(const RunSpec& spec, const Factories& factories)
+    : spec_(spec), factories_(factories), plant_(spec, factories) {
+  system_ = std::make_unique<solve::WorldSystem>(plant_.world);
+  try {
+    integrator_ = solve::make_integrator(spec.integrator.method, *system_, spec.integrator.options);
+  } catch (const std::exception& e) {
+    throw CompileError(spec.integrator.origin + "integrator: " + e.what());
+  }
+  integrator_->reset(0.0, plant_.x0);
+  integrator_->set_step_observer([this](double t0, double t1) {
+    if (step_hook_) step_hook_(t0, t1);
+  });
+  // The plan: the scenario's models read only this.
+  plan_.max_macro_step = integrator_->family() == solve::Family::fixed_step ? spec.integrator.options.step : 0.01;
+  for (const ActionSpec& a : spec.actions) plan_.actions.push_back({a.id, a.trigger, a.interval, a.poll});
+  for (const GuardSpec& g : spec.guards) plan_.guards.push_back({g.id, g.hold, g.interrupts});
+  plan_.has_stop = spec.stop.has_value();
+  for (const GuardSpec& g : spec.guards) guard_relations_.push_back(g.condition.relations());
+  if (spec.stop) stop_relations_ = spec.stop->relations();
+  // Observables, each through its declaration.
+  const ActorSource actors = [this](const std::string& target, const std::string& kind) {
+    const plugin::ActorBehaviour* latest = nullptr;
+    double started = -1;
+    for (std::size_t i = 0; i < actions_.size(); ++i) {
+      const Action& a = actions_[i];
+      if (a.spec->target == target && a.spec->kind == kind && results_[i].start >= started && results_[i].start >= 0) {
+        latest = a.behaviour.get();
+        started = results_[i].start;
+      }
+    }
+    return latest;
+  };
+  for (const ObservableSpec& o : spec.observables) observables_.push_back(bind_observable(o, plant_, actors));
+  create_behaviours();
+}
+
+Host::~Host() = default;
+
+void Host::create_behaviours() {
+  actions_.clear();
+  actions_.resize(spec_.actions.size());
+  results_.assign(spec_.actions.size(), ActionResult{});
+  outcomes_.assign(spec_.actions.size(), ActionOutcome::kNotStarted);
+  guard_armed_.assign(spec_.guards.size(), false);
+  guard_fires_.assign(spec_.guards.size(), 0);
+  for (std::size_t i = 0; i < spec_.actions.size(); ++i) {
+    const ActionSpec& a = spec_.actions[i];
+    Action& st = actions_[i];
+    st.spec = &a;
+    results_[i].id = a.id;
+    results_[i].title = a.title;
+    st.target = plant_.target(a.target, a.target_kind, a.origin);
+    try {
+      if (!factories_.actor) throw std::runtime_error("no actor factory (plug-ins not loaded)");
+      st.behaviour = factories_.actor(a.kind, plant_.world, st.target, plant_.resolve(a.settings, a.origin));
+    } catch (const CompileError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw CompileError(a.origin + "action " + a.id + ": actor kind '" + a.kind + "' failed to create its actor: " + e.what());
+    }
+    if (!st.behaviour) throw CompileError(a.origin + "action " + a.id + ": unknown actor kind '" + a.kind + "'");
+    if (a.until) st.relations = a.until->relations();
+  }
+}
+
+
+void Host::evaluate(double t, solve::ConstVecRef x) {
+  mbd::World& w = plant_.world;
+  const int nq = w.nq();
+  if (w.time() == t && w.q().size() == nq && w.q() == x.head(nq) && w.v() == x.tail(w.nv())) return;
+  w.update(t, x);
+}
+
+void Host::sync(double t) {
+  t_ = t;
+  evaluate(t, integrator_->state());
+}
+
+scenario::ConditionContext Host::context(const Action* a, const Condition* fired) const {
+  scenario::ConditionContext c;
+  c.observable = [this](std::int32_t id) { return observables_[static_cast<std::size_t>(id)](); };
+  c.time = t_;
+  c.start_time = a != nullptr ? a->start_time : 0.0;
+  c.reach_directions = a != nullptr ? &a->reach_directions : nullptr;
+  c.outcomes = &outcomes_;
+  c.plan = &plan_;
+  c.fired = fired;
+  return c;
+}
+
+const Condition* Host::fired_relation(EventHit::Owner owner, std::int32_t index, double t, bool rising_only) const {
+  if (last_hit_ && last_hit_time_ == t && last_hit_->owner == owner && last_hit_->index == index &&
+      (!rising_only || last_hit_->becomes_true))
+    return last_hit_->relation;
+  return nullptr;
+}
+
+// Rebuilds the integrator's event set from the armed conditions.
+void Host::rearm() {
+  armed_.clear();
+  std::vector<solve::StateEvent> events;
+  auto add = [&](EventHit::Owner owner, std::int32_t index, const Condition* rel, const Action* a, bool both) {
+    auto g = [this, rel, a](double t, solve::ConstVecRef x) {
+      scenario::ConditionContext c = context(a, nullptr);
+      c.time = t;
+      if (rel->op != Condition::Op::elapsed) evaluate(t, x);
+      return scenario::relation_gap(*rel, c);
+    };
+    const int sense = scenario::rising_sense(*rel, context(a, nullptr));
+    const solve::Direction up = sense > 0 ? solve::Direction::rising
+                                : sense < 0 ? solve::Direction::falling
+                                            : solve::Direction::either;
+    armed_.push_back(Armed{owner, index, rel, true});
+    events.push_back(solve::StateEvent{rel->origin, g, up});
+    if (both && up != solve::Direction::either) {
+      armed_.push_back(Armed{owner, index, rel, false});
+      events.push_back(solve::StateEvent{rel->origin, g,
+                                         up == solve::Direction::rising ? solve::Direction::falling : solve::Direction::rising});
+    }
+  };
+  for (std::size_t i = 0; i < actions_.size(); ++i) {
+    const Action& a = actions_[i];
+    if (!a.armed) continue;
+    for (const Condition* r : a.relations) add(EventHit::Owner::kActor, static_cast<std::int32_t>(i), r, &a, false);
+  }
+  for (std::size_t g = 0; g < guard_armed_.size(); ++g) {
+    if (!guard_armed_[g]) continue;
+    for (const Condition* r : guard_relations_[g]) add(EventHit::Owner::kGuard, static_cast<std::int32_t>(g), r, nullptr, true);
+  }
+  for (const Condition* r : stop_relations_) add(EventHit::Owner::kStop, 0, r, nullptr, false);
+  integrator_->set_events(std::move(events));
+}
+
+void Host::actor_failed(ActionIndex a, const char* what, const std::exception& e) const {
+  const ActionSpec& s = *actions_[static_cast<std::size_t>(a)].spec;
+  std::ostringstream os;
+  os << "t = " << format_number(t_) << " s: action " << s.id << " (actor kind '" << s.kind << "') failed in " << what
+     << ": " << e.what();
+  throw RunError(os.str());
+}
+
+void Host::actor_begin(ActionIndex a, scenario::Time t) {
+  sync(t);
+  Action& s = actions_[static_cast<std::size_t>(a)];
+  s.start_time = t;
+  results_[static_cast<std::size_t>(a)].start = t;
+  outcomes_[static_cast<std::size_t>(a)] = ActionOutcome::kRunning;
+  s.reach_directions.clear();
+  for (const Condition* r : s.relations) {
+    if (r->op != Condition::Op::reaches) continue;
+    // The direction of motion: from where the observable is now towards the target.
+    const scenario::ConditionContext c = context(&s, nullptr);
+    const double gap = scenario::value(r->args[1], c) - scenario::value(r->args[0], c);
+    s.reach_directions.emplace_back(r, gap >= 0 ? 1 : -1);
+  }
+  try {
+    s.behaviour->begin(*this);
+  } catch (const std::exception& e) {
+    actor_failed(a, "begin()", e);
+  }
+  s.armed = true;
+  if (log_) log_("start", s.spec->id, t, "");
+  rearm();
+  integrator_->notify_discontinuity();
+  pending_discontinuity_ = false;
+}
+
+void Host::actor_act(ActionIndex a, scenario::Time t, scenario::Time dt) {
+  sync(t);
+  try {
+    actions_[static_cast<std::size_t>(a)].behaviour->act(*this, dt);
+  } catch (const std::exception& e) {
+    actor_failed(a, "act()", e);
+  }
+  if (pending_discontinuity_) {
+    integrator_->notify_discontinuity();
+    pending_discontinuity_ = false;
+  }
+}
+
+bool Host::actor_check(ActionIndex a, scenario::Time t) {
+  sync(t);
+  Action& s = actions_[static_cast<std::size_t>(a)];
+  bool done = false;
+  try {
+    done = s.behaviour->check(*this);
+  } catch (const std::exception& e) {
+    actor_failed(a, "check()", e);
+  }
+  const Condition* fired = fired_relation(EventHit::Owner::kActor, a, t, false);
+  return done || (s.spec->until && scenario::truth(*s.spec->until, context(&s, fired)));
+}
+
+void Host::actor_end(ActionIndex a, scenario::Time t, ActionOutcome o) {
+  sync(t);
+  Action& s = actions_[static_cast<std::size_t>(a)];
+  try {
+    s.behaviour->end(*this, o == ActionOutcome::kInterrupted);
+  } catch (const std::exception& e) {
+    actor_failed(a, "end()", e);
+  }
+  results_[static_cast<std::size_t>(a)].end = t;
+  results_[static_cast<std::size_t>(a)].outcome = o;
+  outcomes_[static_cast<std::size_t>(a)] = o;
+  s.armed = false;
+  if (log_) log_(o == ActionOutcome::kInterrupted ? "interrupted" : "end", s.spec->id, t, scenario::to_string(o));
+  rearm();
+  integrator_->notify_discontinuity();
+  pending_discontinuity_ = false;
+}
+
+bool Host::guard_holds(std::int32_t g, scenario::Time t) {
+  sync(t);
+  const auto gi = static_cast<std::size_t>(g);
+  if (!guard_armed_[gi]) {
+    guard_armed_[gi] = true;
+    if (log_) log_("armed", spec_.guards[gi].id, t, "");
+    rearm();
+  }
+  return scenario::truth(spec_.guards[gi].condition, context(nullptr, fired_relation(EventHit::Owner::kGuard, g, t, true)));
+}
+
+void Host::guard_fired(std::int32_t g, scenario::Time t) {
+  const auto gi = static_cast<std::size_t>(g);
+  ++guard_fires_[gi];
+  if (log_) log_("guard fired", spec_.guards[gi].id, t, "");
+}
+
+bool Host::stop_holds(scenario::Time t) {
+  if (!spec_.stop) return false;
+  sync(t);
+  return scenario::truth(*spec_.stop, context(nullptr, fired_relation(EventHit::Owner::kStop, 0, t, false)));
+}
+
+void Host::check_finite(double t) const {
+  const mbd::VecX& x = integrator_->state();
+  if (x.allFinite()) return;
+  const mbd::World& w = plant_.world;
+  int bad = 0;
+  while (bad < x.size() && std::isfinite(x[bad])) ++bad;
+  std::string culprit = "coordinate " + std::to_string(bad);
+  for (int mb = 0; mb < w.num_multibodies(); ++mb) {
+    const mbd::Model& m = w.model(mb);
+    for (int j = 0; j < m.num_bodies(); ++j) {
+      const int q0 = w.q_offset(mb) + m.idx_q(j);
+      const int v0 = w.nq() + w.v_offset(mb) + m.idx_v(j);
+      if ((bad >= q0 && bad < q0 + m.joint_nq(j)) || (bad >= v0 && bad < v0 + m.joint_nv(j)))
+        culprit = "joint '" + m.joint_name(j) + "' of multibody '" + m.name() + "' (body '" + m.body_name(j) + "')";
+    }
+  }
+  // The stiffest wire against the step: a period under ~10 steps is the usual cause.
+  std::string cause = "the step may be too large for the model's stiffest element";
+  double m_min = 1e300;
+  for (int mb = 0; mb < w.num_multibodies(); ++mb)
+    for (int i = 0; i < w.model(mb).num_bodies(); ++i)
+      if (w.model(mb).joint_nv(i) > 0) m_min = std::min(m_min, w.model(mb).mass(i));
+  double worst = 1e300;
+  for (const auto& [name, wire] : plant_.wires) {
+    const double k = wire->params().parts * wire->params().EA / std::max(1e-9, wire->unstretched_length(t));
+    const double period = 2 * M_PI * std::sqrt(m_min / k);
+    if (period < worst) {
+      worst = period;
+      std::ostringstream os;
+      os << "wire '" << name << "' (hook stiffness " << format_number(k) << " N/m) has a natural period of about "
+         << format_number(period) << " s against a step of " << format_number(spec_.integrator.options.step)
+         << " s: reduce the step or use an implicit integrator (hht_alpha, cvode)";
+      cause = os.str();
+    }
+  }
+  throw RunError("t = " + format_number(t) + " s: the state became NaN or infinite at " + culprit +
+                 "; likely cause: " + cause);
+}
+
+scenario::AdvanceOutcome Host::advance(scenario::Time t_end) {
+  if (t_end <= integrator_->time()) return {integrator_->time(), {}};
+  const auto t0 = std::chrono::steady_clock::now();
+  solve::AdvanceResult r;
+  try {
+    r = integrator_->advance(t_end);
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const RunError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw RunError("t = " + format_number(integrator_->time()) + " s: the integrator '" + integrator_->name() +
+                   "' failed: " + e.what());
+  }
+  dynamics_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  check_finite(r.t);
+  sync(r.t);
+  scenario::AdvanceOutcome out{r.t, {}};
+  last_hit_.reset();
+  if (r.event_fired()) {
+    const Armed& a = armed_[static_cast<std::size_t>(r.event)];
+    out.hits.push_back(EventHit{a.owner, a.index, a.becomes_true});
+    last_hit_ = a;
+    last_hit_time_ = r.t;
+  }
+  return out;
+}
+
+}  // namespace scn::runtime

@@ -1,0 +1,110 @@
+#pragma once
+// The scenario's host over the plant: Act() and Check() go to the actor kinds' behaviours,
+// every `until`, guard and stop relation is armed as a state event so that it fires at the
+// located crossing, and every accepted integrator step is observed (wire extrema, samples
+// from the integrator's dense output — the recording rate never changes the trajectory).
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "observables.hpp"
+#include "plant.hpp"
+#include "scn/solve/system.hpp"
+
+namespace scn::runtime {
+
+/// Thrown from inside the integration when the run is interrupted (Ctrl-C, SIGTERM …).
+struct Interrupted {};
+
+class Host final : public scenario::ScenarioHost, public plugin::ActorContext {
+ public:
+  /// Per-step observation: called with the accepted step [t0, t1] (dense output valid there).
+  using StepHook = std::function<void(double t0, double t1)>;
+  /// A transition worth logging: what happened, the scenario element, the time, details.
+  using LogHook = std::function<void(const std::string& what, const std::string& who, double t, const std::string& detail)>;
+
+  Host(const RunSpec& spec, const Factories& factories);
+  ~Host() override;
+
+  // ---- plugin::ActorContext
+  mbd::World& world() override { return plant_.world; }
+  double time() const override { return t_; }
+  void discontinuity() override { pending_discontinuity_ = true; }
+
+  // ---- scenario::ScenarioHost
+  void actor_begin(scenario::ActionIndex a, scenario::Time t) override;
+  void actor_act(scenario::ActionIndex a, scenario::Time t, scenario::Time dt) override;
+  bool actor_check(scenario::ActionIndex a, scenario::Time t) override;
+  void actor_end(scenario::ActionIndex a, scenario::Time t, scenario::ActionOutcome o) override;
+  bool guard_holds(std::int32_t g, scenario::Time t) override;
+  void guard_fired(std::int32_t g, scenario::Time t) override;
+  bool stop_holds(scenario::Time t) override;
+  scenario::AdvanceOutcome advance(scenario::Time t_end) override;
+
+  // ---- for the run
+  [[nodiscard]] Plant& plant() { return plant_; }
+  [[nodiscard]] solve::Integrator& integrator() { return *integrator_; }
+  [[nodiscard]] const scenario::ScenarioPlan& plan() const { return plan_; }
+  [[nodiscard]] const std::vector<ActionResult>& actions() const { return results_; }
+  [[nodiscard]] const RunSpec& spec() const { return spec_; }
+  /// The World evaluated at (t, x), unless it was evaluated there last (one force pipeline
+  /// per state, however many conditions read it).
+  void evaluate(double t, solve::ConstVecRef x);
+  void set_step_hook(StepHook h) { step_hook_ = std::move(h); }
+  void set_log_hook(LogHook h) { log_ = std::move(h); }
+  [[nodiscard]] double dynamics_seconds() const { return dynamics_seconds_; }
+  [[nodiscard]] int guard_firings(std::size_t g) const { return guard_fires_[g]; }
+
+ private:
+  struct Armed {  // one state event: a relation of some condition
+    scenario::EventHit::Owner owner;
+    std::int32_t index;
+    const scenario::Condition* relation;
+    bool becomes_true;
+  };
+  struct Action {
+    const ActionSpec* spec = nullptr;
+    std::unique_ptr<plugin::ActorBehaviour> behaviour;
+    plugin::Target target;
+    double start_time = 0;
+    bool armed = false;
+    std::vector<const scenario::Condition*> relations;
+    std::vector<std::pair<const scenario::Condition*, int>> reach_directions;
+  };
+
+  void create_behaviours();
+  scenario::ConditionContext context(const Action* a, const scenario::Condition* fired) const;
+  const scenario::Condition* fired_relation(scenario::EventHit::Owner owner, std::int32_t index, double t,
+                                            bool rising_only) const;
+  void sync(double t);
+  void rearm();
+  void check_finite(double t) const;
+  [[noreturn]] void actor_failed(scenario::ActionIndex a, const char* what, const std::exception& e) const;
+
+  const RunSpec& spec_;
+  const Factories& factories_;
+  Plant plant_;
+  std::unique_ptr<solve::WorldSystem> system_;
+  std::unique_ptr<solve::Integrator> integrator_;
+  scenario::ScenarioPlan plan_;
+  std::vector<std::function<double()>> observables_;
+  std::vector<Action> actions_;
+  std::vector<ActionResult> results_;
+  std::vector<scenario::ActionOutcome> outcomes_;
+  std::vector<std::vector<const scenario::Condition*>> guard_relations_;
+  std::vector<const scenario::Condition*> stop_relations_;
+  std::vector<bool> guard_armed_;
+  std::vector<int> guard_fires_;
+  std::vector<Armed> armed_;
+  std::optional<Armed> last_hit_;  // the event that stopped the last advance
+  double last_hit_time_ = -1;
+  double t_ = 0.0;
+  bool pending_discontinuity_ = false;
+  double dynamics_seconds_ = 0.0;
+  StepHook step_hook_;
+  LogHook log_;
+};
+
+}  // namespace scn::runtime
