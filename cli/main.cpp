@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "sweep/sweep_command.hpp"
 
 namespace {
 
@@ -62,7 +63,28 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--hdf5", run.hdf5, "also write timeseries.h5 (written anyway above a million values)");
   run_cmd->add_option("--plugin-path", run.plugin_path, "a folder of plug-ins, searched first (repeatable)");
 
+  scn::cli::SweepOptions sweep;
+  auto* sweep_cmd = app.add_subcommand("sweep", "run many cases of a scenario (grids, lists, Monte Carlo; -j or MPI)");
+  sweep_cmd->add_option("file", sweep.file, "scenario file")->required();
+  sweep_cmd->add_option("-o,--output", sweep.output_dir, "sweep folder (cases/<id>/, sweep.csv, sweep.json)")->required();
+  sweep_cmd->add_option("--grid", sweep.grids, "name=first:last:count[unit], e.g. hoist_rate=1:4:4m/min");
+  sweep_cmd->add_option("--list", sweep.lists, "name=v1,v2,..., e.g. mass=700t,800t,900t");
+  sweep_cmd->add_option("--mc", sweep.mcs, "name=normal(mean,sd) | uniform(low,high) | table(file)");
+  sweep_cmd->add_option("--samples", sweep.samples, "number of Monte Carlo cases")->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_option("--seed", sweep.seed, "seed of the Monte Carlo draws (default 1)")->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_flag("--paired", sweep.paired, "zip the variations instead of the full factorial");
+  sweep_cmd->add_option("--sweep", sweep.sweep_file, "a sweep file (docs/sweep.md)");
+  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "processes at a time (default: the cores; 1 per MPI rank)");
+  sweep_cmd->add_option("--set", sweep.sets, "override a parameter in every case: name=value");
+  sweep_cmd->add_option("--until", sweep.until, "end time of every case, e.g. 600, 10 min");
+  sweep_cmd->add_option("--record", sweep.record, "sampling interval of each case's timeseries.csv");
+  sweep_cmd->add_flag("--hdf5", sweep.hdf5, "each case also writes timeseries.h5");
+  sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress line");
+  sweep_cmd->add_option("--plugin-path", sweep.plugin_path, "a folder of plug-ins, searched first (repeatable)");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*sweep_cmd) return scn::cli::sweep(sweep, std::cout, std::cerr);
 
   if (*run_cmd) {
     if (!parse_overrides(run_sets, run.overrides)) return 2;
