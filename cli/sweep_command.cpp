@@ -39,11 +39,14 @@ std::string self_exe() {
   return ec ? std::string() : p.string();
 }
 
-std::string last_line(const std::string& path) {
+// The first error line of a case's log, else its last line.
+std::string log_reason(const std::string& path) {
   std::ifstream in(path);
   std::string line, last;
-  while (std::getline(in, line))
+  while (std::getline(in, line)) {
+    if (line.find("error:") != std::string::npos) return line;
     if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  }
   return last;
 }
 
@@ -324,7 +327,7 @@ int sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
           reason = s.contains("error") && s["error"].is_string() ? s["error"].get<std::string>() : "the run failed";
         } else {
           st = "error";
-          reason = code == 127 ? "could not start " + exe : last_line((cdir / "run.log").string());
+          reason = code == 127 ? "could not start " + exe : log_reason((cdir / "run.log").string());
         }
       }
     } else if (WIFSIGNALED(wstatus)) {

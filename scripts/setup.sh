@@ -15,6 +15,7 @@ packages=(
   libspdlog-dev libfmt-dev # compiled logging
   nlohmann-json3-dev       # JSON output
   libhdf5-dev              # large result files
+  libopenmpi-dev openmpi-bin  # scn sweep across the ranks of a cluster (optional at build time)
 )
 
 missing=()

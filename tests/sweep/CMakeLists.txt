@@ -1,0 +1,12 @@
+# scn sweep: the sweep library (definition, draws, expansion) and the command end to end.
+scn_add_test(test_sweep SOURCES test_sweep.cpp test_sweep_cli.cpp
+             DEPS scn::scn_sweep scn::scn_dsl nlohmann_json::nlohmann_json)
+if(TARGET scn)
+  target_compile_definitions(test_sweep PRIVATE SCN_CLI_PATH="$<TARGET_FILE:scn>")
+  add_dependencies(test_sweep scn)
+endif()
+find_package(MPI COMPONENTS C QUIET)
+find_program(SCN_MPIRUN NAMES mpirun mpiexec)
+if(MPI_C_FOUND AND SCN_MPIRUN)
+  target_compile_definitions(test_sweep PRIVATE SCN_MPIRUN="${SCN_MPIRUN}")
+endif()
