@@ -1,5 +1,7 @@
 #include "mpi.hpp"
 
+#include <time.h>
+
 #include <cstdlib>
 
 #ifdef SCN_HAVE_MPI
@@ -10,7 +12,21 @@ namespace scn::sweep::mpi {
 
 namespace {
 bool g_active = false;
+
+#ifdef SCN_HAVE_MPI
+// Waits for a non-blocking collective without spinning: a rank that is done early must not
+// take a core from the cases still running on the others.
+void wait_politely(MPI_Request& request) {
+  int done = 0;
+  while (true) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    const timespec ts{0, 1'000'000};
+    ::nanosleep(&ts, nullptr);
+  }
 }
+#endif
+}  // namespace
 
 bool available() {
 #ifdef SCN_HAVE_MPI
@@ -43,7 +59,10 @@ World start() {
 
 void broadcast(int& value) {
 #ifdef SCN_HAVE_MPI
-  if (g_active) MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (!g_active) return;
+  MPI_Request r;
+  MPI_Ibcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD, &r);
+  wait_politely(r);
 #else
   (void)value;
 #endif
@@ -53,9 +72,14 @@ void broadcast(std::vector<std::uint32_t>& values) {
 #ifdef SCN_HAVE_MPI
   if (!g_active) return;
   unsigned long long n = values.size();
-  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  MPI_Request r;
+  MPI_Ibcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD, &r);
+  wait_politely(r);
   values.resize(static_cast<std::size_t>(n));
-  if (n > 0) MPI_Bcast(values.data(), static_cast<int>(n), MPI_UINT32_T, 0, MPI_COMM_WORLD);
+  if (n > 0) {
+    MPI_Ibcast(values.data(), static_cast<int>(n), MPI_UINT32_T, 0, MPI_COMM_WORLD, &r);
+    wait_politely(r);
+  }
 #else
   (void)values;
 #endif
@@ -63,7 +87,10 @@ void broadcast(std::vector<std::uint32_t>& values) {
 
 void barrier() {
 #ifdef SCN_HAVE_MPI
-  if (g_active) MPI_Barrier(MPI_COMM_WORLD);
+  if (!g_active) return;
+  MPI_Request r;
+  MPI_Ibarrier(MPI_COMM_WORLD, &r);
+  wait_politely(r);
 #endif
 }
 
