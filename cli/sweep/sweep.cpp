@@ -610,10 +610,12 @@ std::string write_aggregate(const std::string& dir, const std::vector<Case>& cas
   if (worst_margin)
     out << "  smallest verdict margin: " << number_text((*worst_margin)["margin"].get<double>()) << " in case "
         << describe(*worst_margin) << "\n";
+  std::size_t listed = 0;
   for (const auto& r : rows)
-    if (r["status"] != "ok" && r["status"] != "incomplete")
+    if (r["status"] != "ok" && r["status"] != "incomplete" && ++listed <= 10)
       out << "  case " << describe(r) << ": " << r["status"].get<std::string>() << ": " << r["reason"].get<std::string>()
           << "\n";
+  if (listed > 10) out << "  … and " << listed - 10 << " more failed runs (sweep.csv)\n";
   out << "  results in " << dir << "/ (sweep.csv, sweep.json, cases/<id>/)\n";
   return out.str();
 }

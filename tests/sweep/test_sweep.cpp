@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "scn/dsl/frontend.hpp"
@@ -236,6 +237,58 @@ TEST_F(SweepLib, SweepFileGivesTheSameCasesAsOptions) {
   } catch (const SweepError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.sweep:2: unknown keyword 'vary'"), std::string::npos) << e.what();
   }
+}
+
+// The aggregate reads summary.json fields by name and tolerates the forms the summary may take:
+// max_tension as a number or {"value"}, a verdict string or object with a margin, max tilt.
+TEST_F(SweepLib, AggregateReadsFiguresByName) {
+  std::vector<Case> cases(3);
+  const char* summaries[] = {
+      R"({"end_reason": "stop condition met", "ok": true, "wires": [{"name": "W1", "max_tension": 2000.0},
+          {"name": "W2", "max_tension": {"value": 3000.0, "time": 1.5}}], "verdict": {"result": "pass", "margin": 0.25},
+          "max_tilt": 0.01})",
+      R"({"end_reason": "stop condition met", "ok": true, "wires": [{"name": "W1", "max_tension": 5000.0}],
+          "verdict": "fail", "bodies": [{"name": "B", "max_tilt": 0.2}, {"name": "C", "max_tilt": 0.3}]})",
+      R"({"end_reason": "run failed", "ok": false, "error": "t = 1 s: NaN", "wires": []})"};
+  const char* status[] = {"ok", "ok", "failed"};
+  for (int k = 0; k < 3; ++k) {
+    cases[k].id = "000" + std::to_string(k + 1);
+    cases[k].params = {{"mass", std::to_string(k + 1) + " t"}};
+    cases[k].si = {{"mass", 1000.0 * (k + 1)}};
+    const std::string c = dir + "/agg/cases/" + cases[k].id;
+    std::filesystem::create_directories(c);
+    write(c + "/summary.json", summaries[k]);
+    write(c + "/case.json", std::string(R"({"id": ")") + cases[k].id + R"(", "status": ")" + status[k] +
+                                R"(", "exit_status": )" + (k == 2 ? "1" : "0") + R"(, "reason": ")" +
+                                (k == 2 ? "t = 1 s: NaN" : "") + "\"}");
+  }
+  cases.push_back({"0004", {{"mass", "4 t"}}, {{"mass", 4000.0}}});  // never ran
+  const std::string text = write_aggregate(dir + "/agg", cases, {"mass"});
+  const auto j = nlohmann::json::parse(test::read(dir + "/agg/sweep.json"));
+  EXPECT_EQ(j["cases"][0]["max_tension"]["W2"], 3000.0);
+  EXPECT_EQ(j["cases"][0]["max_tension_overall"], 3000.0);
+  EXPECT_EQ(j["cases"][0]["verdict"], "pass");
+  EXPECT_EQ(j["cases"][0]["margin"], 0.25);
+  EXPECT_EQ(j["cases"][0]["max_tilt"], 0.01);
+  EXPECT_EQ(j["cases"][0]["passed"], true);
+  EXPECT_EQ(j["cases"][1]["verdict"], "fail");
+  EXPECT_EQ(j["cases"][1]["max_tilt"], 0.3);
+  EXPECT_EQ(j["cases"][1]["passed"], false);
+  EXPECT_EQ(j["cases"][2]["status"], "failed");
+  EXPECT_EQ(j["cases"][2]["reason"], "t = 1 s: NaN");
+  EXPECT_EQ(j["cases"][3]["status"], "incomplete");
+  EXPECT_TRUE(j["cases"][3]["passed"].is_null());
+  EXPECT_EQ(j["counts"]["passed"], 1);
+  EXPECT_EQ(j["counts"]["verdict_fail"], 1);
+  EXPECT_EQ(j["counts"]["incomplete"], 1);
+  EXPECT_EQ(j["wires"], nlohmann::json::parse(R"(["W1", "W2"])"));
+  EXPECT_NE(text.find("4 cases: 1 passed, 1 failed their verdict, 1 runs failed, 1 not complete"), std::string::npos) << text;
+  EXPECT_NE(text.find("worst max tension: 5 kN in case 0002"), std::string::npos) << text;
+  EXPECT_NE(text.find("smallest verdict margin: 0.25 in case 0001"), std::string::npos) << text;
+  const std::string csv = test::read(dir + "/agg/sweep.csv");
+  EXPECT_NE(csv.find("id,mass,mass [SI],status,exit_status,end_reason,verdict,margin,max_tilt,max_tension W1 [N],max_tension W2 [N],reason\n"),
+            std::string::npos) << csv;
+  EXPECT_NE(csv.find("0002,2 t,2000,ok,0,stop condition met,fail,,0.3,5000,,\n"), std::string::npos) << csv;
 }
 
 }  // namespace
