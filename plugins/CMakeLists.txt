@@ -10,3 +10,5 @@ foreach(t scn_actors scn_forces scn_actors_static scn_forces_static)
   # GCC 12 reports false maybe-uninitialized inside Eigen's AVX-512 kernels at -O3 -march=native.
   target_compile_options(${t} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endforeach()
+# The marine family (mooring, wind; the sea's modules join it) in its own folder.
+add_subdirectory(marine)

@@ -1,0 +1,15 @@
+# The marine force modules over the shared sea/air environment (engine/env): one plug-in,
+# libscn_marine. Add a module's sources to the list below and its factory to register.cpp.
+set(scn_marine_sources
+  register.cpp
+  catenary.cpp
+  mooring.cpp
+  wind.cpp)
+scn_add_plugin(scn_marine STATIC
+  SOURCES ${scn_marine_sources}
+  DEPS scn_env
+  OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/plugins)
+foreach(t scn_marine scn_marine_static)
+  # GCC 12 reports false maybe-uninitialized inside Eigen's AVX-512 kernels at -O3 -march=native.
+  target_compile_options(${t} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+endforeach()

@@ -1,0 +1,12 @@
+#pragma once
+// The marine force modules (plugins/marine): one factory per module, registered in register.cpp.
+#include <memory>
+
+#include <scn/plugin/api.hpp>
+
+namespace scn::plugins {
+
+std::unique_ptr<plugin::ForceModuleKind> make_mooring_module();
+std::unique_ptr<plugin::ForceModuleKind> make_wind_module();
+
+}  // namespace scn::plugins
