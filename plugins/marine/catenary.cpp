@@ -18,8 +18,9 @@ struct Eval {
 bool touches(const CatenaryLine& l, double V) { return l.seabed && V < l.weight * l.length; }
 
 // asinh(a) − asinh(b) without cancellation when a and b have the same sign.
-double asinh_diff(double a, double b, double Sa, double Sb) {
-  if (a * b > 0.0) return std::asinh((a - b) * (a + b) / (a * Sb + b * Sa));
+// amb = a − b, known exactly from the line data (wL/H).
+double asinh_diff(double a, double b, double Sa, double Sb, double amb) {
+  if (a * b > 0.0) return std::asinh(amb * (a + b) / (a * Sb + b * Sa));
   return std::asinh(a) - std::asinh(b);
 }
 
@@ -57,10 +58,10 @@ Eval evaluate(const CatenaryLine& l, double H, double V) {
   }
   const double b = (V - w * L) / H, Sb = std::sqrt(1.0 + b * b);
   const double s = a + b;  // (a − b) = wL/H exactly
-  e.X = (H / w) * asinh_diff(a, b, Sa, Sb) + H * L / EA;
+  e.X = (H / w) * asinh_diff(a, b, Sa, Sb, w * L / H) + H * L / EA;
   e.Z = L * s / (Sa + Sb) + (V * L - 0.5 * w * L * L) / EA;
   const double cross = -(L / H) * s / ((Sa + Sb) * Sa * Sb);  // (1/Sa − 1/Sb)/w
-  e.J[0] = (asinh_diff(a, b, Sa, Sb) - a / Sa + b / Sb) / w + L / EA;
+  e.J[0] = (asinh_diff(a, b, Sa, Sb, w * L / H) - a / Sa + b / Sb) / w + L / EA;
   e.J[1] = cross;
   e.J[2] = cross;
   const double g = a * b > 0.0 ? (L / H) * s / ((a * Sb + b * Sa) * Sa * Sb) : (a / Sa - b / Sb) / w;
@@ -158,27 +159,43 @@ CatenarySolution solve_catenary(const CatenaryLine& line_in, double X, double Z,
     }
   }
 
+  // Cold estimate: Peyrot and Goulois (1979), raised to the elastic tension of a stretched chord.
+  auto cold_start = [&](double& H0, double& V0) {
+    const double chord2 = X * X + Z * Z;
+    const double lambda = L * L <= chord2 ? 0.2 : std::sqrt(3.0 * ((L * L - Z * Z) / (X * X) - 1.0));
+    H0 = std::max(std::abs(w * X / (2.0 * lambda)), 1e-6 * w * L);
+    V0 = 0.5 * w * (Z / std::tanh(lambda) + L);
+    const double chord = std::sqrt(chord2);
+    if (chord > L) {
+      const double T = EA * (chord / L - 1.0);
+      H0 = std::max(H0, T * X / chord);
+      V0 = std::max(V0, T * Z / chord + 0.5 * w * L);
+    }
+  };
+  auto residual = [&](const Eval& ev) { return std::max(std::abs(ev.X - X), std::abs(ev.Z - Z)); };
   double H = 0, V = 0;
+  Eval e;
   if (warm && warm->H > 0.0 && warm->regime != CatenarySolution::Regime::straight &&
       warm->regime != CatenarySolution::Regime::slack_vertical) {
     H = warm->H;
     V = warm->V;
-  } else {  // Peyrot and Goulois (1979), raised to the elastic tension of a stretched chord
-    const double chord2 = X * X + Z * Z;
-    const double lambda = L * L <= chord2 ? 0.2 : std::sqrt(3.0 * ((L * L - Z * Z) / (X * X) - 1.0));
-    H = std::max(std::abs(w * X / (2.0 * lambda)), 1e-6 * w * L);
-    V = 0.5 * w * (Z / std::tanh(lambda) + L);
-    const double chord = std::sqrt(chord2);
-    if (chord > L) {
-      const double T = EA * (chord / L - 1.0);
-      H = std::max(H, T * X / chord);
-      V = std::max(V, T * Z / chord + 0.5 * w * L);
+    e = evaluate(line, H, V);
+    if (residual(e) > 1e-3 * L) {  // far from the previous solution: take the better start
+      double Hc = 0, Vc = 0;
+      cold_start(Hc, Vc);
+      const Eval ec = evaluate(line, Hc, Vc);
+      if (residual(ec) < residual(e)) {
+        H = Hc;
+        V = Vc;
+        e = ec;
+      }
     }
+  } else {
+    cold_start(H, V);
+    e = evaluate(line, H, V);
   }
-
-  Eval e = evaluate(line, H, V);
   double r0 = e.X - X, r1 = e.Z - Z;
-  double norm = std::max(std::abs(r0), std::abs(r1));
+  double norm = residual(e);
   int it = 0;
   bool ok = norm <= tol;
   for (; !ok && it < o.max_iterations; ++it) {
