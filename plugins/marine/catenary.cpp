@@ -17,11 +17,18 @@ struct Eval {
 
 bool touches(const CatenaryLine& l, double V) { return l.seabed && V < l.weight * l.length; }
 
+// asinh(a) from S = √(1 + a²), already at hand: one logarithm, accurate for small |a|
+// (a + S − 1 = |a| + a²/(1 + S)).
+double asinh_s(double a, double S) {
+  const double x = std::abs(a) + a * a / (1.0 + S);
+  return std::copysign(std::log1p(x), a);
+}
+
 // asinh(a) − asinh(b) without cancellation when a and b have the same sign.
 // amb = a − b, known exactly from the line data (wL/H).
 double asinh_diff(double a, double b, double Sa, double Sb, double amb) {
   if (a * b > 0.0) return std::asinh(amb * (a + b) / (a * Sb + b * Sa));
-  return std::asinh(a) - std::asinh(b);
+  return asinh_s(a, Sa) - asinh_s(b, Sb);
 }
 
 // Geometry and flexibility at (H, V), H > 0, w > 0.
@@ -46,7 +53,7 @@ Eval evaluate(const CatenaryLine& l, double H, double V) {
         dXf_dV += mu * LB / EA;
       }
     }
-    const double ainv = std::asinh(a);
+    const double ainv = asinh_s(a, Sa);
     e.X = LB + (H / w) * ainv + H * Ls / EA + Xf;
     e.Z = (H / w) * (a * a / (Sa + 1.0)) + Vc * Vc / (2.0 * EA * w);
     const double one_minus = -a * a / (Sa * (1.0 + Sa));  // 1/Sa − 1
@@ -58,10 +65,11 @@ Eval evaluate(const CatenaryLine& l, double H, double V) {
   }
   const double b = (V - w * L) / H, Sb = std::sqrt(1.0 + b * b);
   const double s = a + b;  // (a − b) = wL/H exactly
-  e.X = (H / w) * asinh_diff(a, b, Sa, Sb, w * L / H) + H * L / EA;
+  const double dasinh = asinh_diff(a, b, Sa, Sb, w * L / H);
+  e.X = (H / w) * dasinh + H * L / EA;
   e.Z = L * s / (Sa + Sb) + (V * L - 0.5 * w * L * L) / EA;
   const double cross = -(L / H) * s / ((Sa + Sb) * Sa * Sb);  // (1/Sa − 1/Sb)/w
-  e.J[0] = (asinh_diff(a, b, Sa, Sb, w * L / H) - a / Sa + b / Sb) / w + L / EA;
+  e.J[0] = (dasinh - a / Sa + b / Sb) / w + L / EA;
   e.J[1] = cross;
   e.J[2] = cross;
   const double g = a * b > 0.0 ? (L / H) * s / ((a * Sb + b * Sa) * Sa * Sb) : (a / Sa - b / Sb) / w;
@@ -203,6 +211,15 @@ CatenarySolution solve_catenary(const CatenaryLine& line_in, double X, double Z,
     if (!(std::abs(det) > 0.0) || !std::isfinite(det)) break;
     const double dH = -(e.J[3] * r0 - e.J[1] * r1) / det;
     const double dV = -(-e.J[2] * r0 + e.J[0] * r1) / det;
+    // A full step this small leaves a residual of second order in it, far below the
+    // tolerance: take it without evaluating again.
+    if (std::abs(dH) <= 1e-8 * H && std::abs(dV) <= 1e-8 * (H + std::abs(V)) && (!line.seabed || V + dV >= 0.0)) {
+      H += dH;
+      V += dV;
+      ok = true;
+      ++it;
+      break;
+    }
     double alpha = 1.0;
     if (H + dH < 0.1 * H) alpha = 0.9 * H / -dH;  // keep H positive
     bool accepted = false;

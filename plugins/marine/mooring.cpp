@@ -53,7 +53,7 @@ class Mooring final : public mbd::ForceElement, public ObservableSource {
     const mbd::Vec3 pf = w.point_position(fb_, fp_);
     const mbd::Vec3 pa = anchor_on_body_ ? w.point_position(ab_, ap_) : ap_;
     const mbd::Vec3 r = pf - pa;
-    const double X = std::hypot(r.x(), r.y());
+    const double X = std::sqrt(r.x() * r.x() + r.y() * r.y());
     s_ = marine::solve_catenary(line_, X, r.z(), have_ ? &s_ : nullptr);
     have_ = true;
     if (!s_.converged) ++failures_;
