@@ -10,7 +10,7 @@
 //   sphere (r)           A = π r²
 // The shape comes from the model; the settings `size` (a box of these full extents) or `area`
 // (a fixed area, whatever the direction) replace it. c is the shape's centre (the body
-// origin) or the `point` setting. With a sea, only the part above the still-water level
+// origin) or the `centre` setting (a point of the body). With a sea, only the part above the still-water level
 // catches wind: A is scaled by the fraction of the shape's vertical extent above the level and
 // c raised to the middle of that part (exact for an upright box or vertical cylinder, an
 // approximation when the body heels).
@@ -142,7 +142,7 @@ class WindModule final : public ForceModuleKind {
             .describe("shape coefficient Cs (default box 1.0, cylinder 0.5, sphere 0.4, area 1.0)"),
         vector3("size", d::length).describe("full extents of a box for the windage, replacing the model's shape"),
         quantity("area", d::length.pow(2)).min(0.0).describe("fixed windage area (m²), replacing the shape"),
-        reference("point").describe("centre of the windage Body.point (default the shape's centre)"),
+        reference("centre").describe("centre of the windage, a point of the body Body.point (default the shape's centre)"),
     };
     m_.observables = {
         observable("wind_force", d::force, "magnitude of the wind force"),
@@ -180,10 +180,10 @@ class WindModule final : public ForceModuleKind {
     }
     if (s.has("size") && s.has("area")) throw SettingError(who + ": give 'size' or 'area', not both");
     g.Cs = s.has("coefficient") ? s.number("coefficient") : cs_default;
-    if (s.has("point")) {
-      const PointRef& p = s.get("point").point;
+    if (s.has("centre")) {
+      const PointRef& p = s.get("centre").point;
       if (p.body.multibody != b.multibody || p.body.body != b.body)
-        throw SettingError(who + ": 'point' must be a point of the target body '" + t.name + "'");
+        throw SettingError(who + ": 'centre' must be a point of the target body '" + t.name + "'");
       g.centre = to_vec(p.position);
     }
 

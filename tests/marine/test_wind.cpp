@@ -189,7 +189,7 @@ TEST(WindModule, CentreOfPressureAboveTheCentreOfMassMakesAMoment) {
   const double U = 15.0;
   Plate p(Vec3(0.02, 4.0, 3.0));
   plugin::Settings s = steady(U, 0.0);
-  s.set("point", point({0, 0}, Vec3(0.0, 0.0, 2.0)));
+  s.set("centre", point({0, 0}, Vec3(0.0, 0.0, 2.0)));
   s.set("coefficient", num(1.2));
   p.w.add_force(marine_registry().create_force("wind", p.w, "W", body_target({0, 0}), s, kEnv));
   const auto [F, n] = p.wrench(p.w.initial_state());
