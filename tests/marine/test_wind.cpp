@@ -101,6 +101,8 @@ TEST(WindGust, VarianceMatchesTheIntegralOfTheSpectrum) {
     const double mean = sum / samples, var = sum2 / samples - mean * mean;
     EXPECT_NEAR(var / integral, 1.0, 0.05) << "z = " << z << ": variance " << var << ", ∫S df " << integral;
     EXPECT_NEAR(mean, 0.0, 0.05 * std::sqrt(integral));
+    RecordProperty("z" + std::to_string(static_cast<int>(z)) + "_harmonic_ratio", std::to_string(harmonic / integral));
+    RecordProperty("z" + std::to_string(static_cast<int>(z)) + "_record_ratio", std::to_string(var / integral));
   }
 }
 
