@@ -129,6 +129,9 @@ class MooringModule final : public ForceModuleKind {
     } else {
       if (!s.has("diameter"))
         throw SettingError(who + ": 'mass_per_length' needs the volume-equivalent 'diameter' for the buoyancy (0 m for none)");
+      if (!(env.gravity > 0.0))
+        throw SettingError(who + ": 'mass_per_length' needs gravity for the line's weight (the scenario's gravity is 0); "
+                                 "give the submerged 'weight' per metre instead");
       const double dia = s.number("diameter");
       line.weight = (s.number("mass_per_length") - env.sea.density * std::numbers::pi * dia * dia / 4.0) * env.gravity;
       if (line.weight < 0.0)

@@ -336,6 +336,10 @@ TEST(MooringModule, RejectsInconsistentSettings) {
   fails(q, "needs the volume-equivalent 'diameter'");
   q.set("diameter", num(1.0));
   fails(q, "the line floats");
+  plugin::Environment weightless;
+  weightless.gravity = 0.0;
+  q.set("diameter", num(0.1));
+  fails(q, "needs gravity", weightless);
 }
 
 TEST(MooringModule, SubmergedWeightFromMassAndDiameter) {
