@@ -1,7 +1,7 @@
 # scn_solve: integrators (fixed-step, HHT-α, SUNDIALS CVODE/ARKODE) and state events.
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode arkode nvecserial sunmatrixdense sunlinsoldense)
 scn_add_library(scn_solve
-  SOURCES src/integrator.cpp src/fixed_step.cpp src/sundials.cpp src/factory.cpp src/events.cpp
+  SOURCES src/integrator.cpp src/fixed_step.cpp src/sundials.cpp src/factory.cpp src/events.cpp src/statics.cpp
   DEPS scn_mbd
   PRIVATE_DEPS SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
                SUNDIALS::sunlinsoldense)

@@ -53,6 +53,8 @@ class Wire final : public ForceElement {
   double unstretched_length(double t) const { return L0_ + rate_ * (t - t_set_); }
   double pay_rate() const { return rate_; }
   const Params& params() const { return p_; }
+  BodyRef end_a() const { return a_; }  ///< body of point a (ground: multibody −1)
+  BodyRef end_b() const { return b_; }
 
   // ---- observables: values of the last evaluation (World::update, rhs, ...) ----
   double length() const { return length_; }                ///< l (m)
