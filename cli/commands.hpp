@@ -51,6 +51,16 @@ struct RunOptions {
 // kept), 2 unreadable file, 130 interrupted by Ctrl-C (results kept).
 int run(const RunOptions& options, std::ostream& out, std::ostream& err);
 
+struct StaticsOptions {
+  std::string file;
+  bool json = false;
+  Overrides overrides;
+  std::vector<std::string> plugin_path;
+};
+// Solves and prints the static equilibrium `scn run` starts from (also with statics = off).
+// Exit code: 0 balanced, 1 errors in the file or statics that do not balance, 2 unreadable.
+int statics(const StaticsOptions& options, std::ostream& out, std::ostream& err);
+
 // "10", "10 s", "500 ms", "5 min", "2 h" → seconds; false for anything else or <= 0.
 bool parse_time(const std::string& text, double& seconds);
 

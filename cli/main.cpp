@@ -62,7 +62,20 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--hdf5", run.hdf5, "also write timeseries.h5 (written anyway above a million values)");
   run_cmd->add_option("--plugin-path", run.plugin_path, "a folder of plug-ins, searched first (repeatable)");
 
+  scn::cli::StaticsOptions statics;
+  std::vector<std::string> statics_sets;
+  auto* statics_cmd = app.add_subcommand("statics", "solve and print the static equilibrium a run starts from");
+  statics_cmd->add_option("file", statics.file, "scenario file")->required();
+  statics_cmd->add_flag("--json", statics.json, "JSON output");
+  statics_cmd->add_option("--set", statics_sets, "override a parameter: name=value");
+  statics_cmd->add_option("--plugin-path", statics.plugin_path, "a folder of plug-ins, searched first (repeatable)");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*statics_cmd) {
+    if (!parse_overrides(statics_sets, statics.overrides)) return 2;
+    return scn::cli::statics(statics, std::cout, std::cerr);
+  }
 
   if (*run_cmd) {
     if (!parse_overrides(run_sets, run.overrides)) return 2;

@@ -1259,6 +1259,17 @@ void Resolver::init_block(int file, const ast::Block& b, const Scope& scope) {
     }
     const std::string path = symbol_path(p->key);
     const SourceLoc at = loc(file, p->key);
+    if (path == "statics") {  // init { statics = on | off }
+      const Value v = eval(file, p->value, scope);
+      if (v.kind == Value::Kind::invalid) continue;
+      if (v.kind != Value::Kind::symbol || (v.text != "on" && v.text != "off")) {
+        diags_.error("L01", at, "statics takes on or off", "write statics = off to start the dynamics from the init positions as given");
+        continue;
+      }
+      doc_.model.init.statics = v.text == "on";
+      doc_.model.init.statics_loc = at;
+      continue;
+    }
     std::string entity, rest;
     if (!split_entity(qualify(p->key.head, scope) + path.substr(p->key.head.size()), entity, rest)) {
       const std::string near = nearest_name(p->key.head, entity_names());

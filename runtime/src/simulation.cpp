@@ -16,6 +16,7 @@
 #include "scn/solve/integrator.hpp"
 #include "scn/solve/system.hpp"
 #include "hdf5_writer.hpp"
+#include "scn/runtime/statics_step.hpp"
 
 namespace scn::runtime {
 
@@ -86,6 +87,7 @@ class WorldHost final : public scenario::ScenarioHost, public plugin::ActorConte
 
   RunResult run(const RunOptions& o);
   const scenario::ScenarioPlan& plan() const { return plan_; }
+  const StaticsReport& statics() const { return statics_; }
 
  private:
   // An observable or a sub-expression, compiled.
@@ -158,6 +160,7 @@ class WorldHost final : public scenario::ScenarioHost, public plugin::ActorConte
   std::vector<const Expr*> stop_relations_;                // of the stop condition
   scenario::ScenarioPlan plan_;
   mbd::VecX x0_;
+  StaticsReport statics_;
   double t_ = 0.0;
   bool pending_discontinuity_ = false;
   // The event that stopped the last advance (kept by value: rearm() rebuilds armed_).
@@ -235,7 +238,10 @@ void WorldHost::build_world() {
       bs.com = vec(b->com);
       const dsl::Inertia& I = b->inertia;
       bs.inertia << I.ixx, I.ixy, I.ixz, I.ixy, I.iyy, I.iyz, I.ixz, I.iyz, I.izz;
-      bs.shape.kind = static_cast<mbd::Shape::Kind>(static_cast<int>(b->display.kind == dsl::ShapeKind::none ? b->shape.kind : b->display.kind));
+      const dsl::Shape& shape = b->display.kind == dsl::ShapeKind::none ? b->shape : b->display;
+      bs.shape.kind = static_cast<mbd::Shape::Kind>(static_cast<int>(shape.kind));
+      // The contact module's corners come from the box's extents (mbd cylinder: radius, length).
+      bs.shape.size = shape.kind == dsl::ShapeKind::cylinder ? mbd::Vec3(shape.size[0], shape.size[2], 0.0) : vec(shape.size);
       spec.bodies.push_back(bs);
       const dsl::Joint* inboard = nullptr;
       for (const dsl::Joint& j : m.joints) {
@@ -471,6 +477,15 @@ void WorldHost::build_initial_state() {
     auto w = wires_.find(ws.wire);
     if (w == wires_.end()) throw CompileError(where(ws.loc) + "init: unknown wire '" + ws.wire + "'");
     w->second->set_unstretched_length(ws.length, 0.0);
+  }
+  if (init.statics) {  // the init positions are the guess; the joints an action drives are held
+    std::vector<std::pair<int, int>> held;
+    for (const dsl::Action& a : doc_.scenario.actions) {
+      auto it = entities_.find(a.target);
+      if (a.target_kind == plugin::TargetKind::joint && it != entities_.end() && it->second.kind == plugin::TargetKind::joint)
+        held.emplace_back(it->second.mb, it->second.joint);
+    }
+    statics_ = solve_initial_statics(world_, x0_, held, environment_.gravity);
   }
   integrator_->reset(0.0, x0_);
   world_.update(0.0, x0_);
@@ -1063,6 +1078,7 @@ RunResult WorldHost::run(const RunOptions& o) {
     for (const WireResult& w : res.wires) {
       j["wires"].push_back({{"name", w.name}, {"max_tension", w.max_tension}, {"time_of_max", w.time_of_max}});
     }
+    j["statics"] = nlohmann::ordered_json::parse(statics_json(statics_));
     j["statistics"] = {{"integrator", integrator_->name()},
                        {"integrator_steps", res.integrator_steps},
                        {"rhs_evaluations", res.rhs_evaluations},
@@ -1096,5 +1112,6 @@ Simulation::~Simulation() = default;
 RunResult Simulation::run(const RunOptions& options) { return host_->run(options); }
 mbd::World& Simulation::world() { return host_->world(); }
 const scenario::ScenarioPlan& Simulation::plan() const { return host_->plan(); }
+const StaticsReport& Simulation::statics() const { return host_->statics(); }
 
 }  // namespace scn::runtime

@@ -4,3 +4,6 @@ scn_add_test(test_runtime SOURCES test_runtime.cpp DEPS scn::scn_runtime nlohman
 # The paper's examples with the shipped plug-ins, linked statically.
 scn_add_test(test_examples SOURCES test_examples.cpp
   DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static nlohmann_json::nlohmann_json)
+# The statics before the dynamics, with the shipped plug-ins.
+scn_add_test(test_runtime_statics SOURCES test_statics.cpp
+  DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static nlohmann_json::nlohmann_json)

@@ -151,7 +151,7 @@ class Statics {
     return converged(r);
   }
 
-  // δ = −K⁺ r on row-scaled K (rotational rows per metre), small singular values dropped.
+  // δ = −K⁺ r, singular values below sv_cutoff·σ_max dropped (N and N·m rows: a 1 m lever).
   VecX solve_truncated(const MatX& K, const VecX& r) {
     Eigen::JacobiSVD<MatX> svd(K, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const VecX& s = svd.singularValues();
@@ -179,61 +179,77 @@ class Statics {
     return out;
   }
 
-  // Damped dynamic relaxation: M_ff q̈ = r(q, v), symplectic Euler, kinetic-energy damping.
-  // Leaves when the residual fell well below where it started (at a kinetic-energy peak), or
-  // after max_relaxation_steps. Returns the number of steps taken.
+  // Step of the relaxation from the stiffest mode at q: ω_max² = max eig(−K_sym, M_ff),
+  // dt = 0.3/ω_max (symplectic Euler is stable below 2/ω), at most 0.05 s.
+  double relaxation_step(const VecX& q, MatX& Mf) {
+    MatX M(w_.nv(), w_.nv());
+    w_.mass_matrix(q, M);
+    for (int i = 0; i < nf_; ++i)
+      for (int j = 0; j < nf_; ++j) Mf(i, j) = M(free_[static_cast<std::size_t>(i)], free_[static_cast<std::size_t>(j)]);
+    VecX r0;
+    residual(q, zero_v_, r0);
+    MatX K;
+    jacobian(q, r0, K);
+    const MatX S = -0.5 * (K + K.transpose());
+    Eigen::GeneralizedSelfAdjointEigenSolver<MatX> eig(S, Mf, Eigen::EigenvaluesOnly);
+    const double w2 = eig.info() == Eigen::Success && nf_ > 0 ? eig.eigenvalues().maxCoeff() : 0.0;
+    return std::min(w2 > 0 ? 0.3 / std::sqrt(w2) : 0.05, 0.05);
+  }
+
+  // Damped dynamic relaxation: M_ff q̈ = r(q, v), symplectic Euler, kinetic-energy damping
+  // (v = 0 at each peak of ½ vᵀ M v), no coordinate moving more than 1 cm (or 0.01 rad) a
+  // step, the step renewed when the residual jumps (a wire comes taut, a contact closes).
+  // Leaves at a peak where the residual fell below 1 % of where it started, or after
+  // max_relaxation_steps. Returns the number of steps taken.
   int relax(VecX& q, VecX& r) {
     const int nv = w_.nv();
     VecX v = VecX::Zero(nv), vf = VecX::Zero(nf_), a, qn;
-    MatX M(nv, nv), Mf(nf_, nf_);
+    MatX Mf(nf_, nf_);
     const double n_entry = scaled_norm(r);
-    double dt = 0.0, ke_prev = 0.0;
+    double dt = relaxation_step(q, Mf), n_ref = n_entry, ke_prev = 0.0;
+    Eigen::LLT<MatX> llt(Mf);
     VecX q_best = q, r_best = r;
     double n_best = n_entry;
     int steps = 0;
     for (; steps < o_.max_relaxation_steps; ++steps) {
-      if (steps % 200 == 0) {  // mass matrix and step from the current stiffness
-        w_.mass_matrix(q, M);
-        for (int i = 0; i < nf_; ++i)
-          for (int j = 0; j < nf_; ++j) Mf(i, j) = M(free_[static_cast<std::size_t>(i)], free_[static_cast<std::size_t>(j)]);
-        VecX r0;
-        residual(q, zero_v_, r0);
-        MatX K;
-        jacobian(q, r0, K);
-        const MatX S = -0.5 * (K + K.transpose());
-        Eigen::GeneralizedSelfAdjointEigenSolver<MatX> eig(S, Mf, Eigen::EigenvaluesOnly);
-        double w2 = eig.info() == Eigen::Success && nf_ > 0 ? eig.eigenvalues().maxCoeff() : 0.0;
-        const double dt_new = w2 > 0 ? 0.3 / std::sqrt(w2) : 0.05;
-        dt = dt == 0.0 ? std::min(dt_new, 0.05) : std::min({dt_new, 0.05, dt * 2});
-      }
-      Eigen::LLT<MatX> llt(Mf);
       a = llt.solve(r);
       vf += dt * a;
+      double clip = 1.0;
+      for (int i = 0; i < nf_; ++i) clip = std::min(clip, 0.01 / std::max(std::abs(vf(i)) * dt, 1e-300));
+      vf *= clip;
       for (int i = 0; i < nf_; ++i) v(free_[static_cast<std::size_t>(i)]) = vf(i);
       step(q, vf, dt, qn);
       q = qn;
       const double ke = 0.5 * vf.dot(Mf * vf);
       residual(q, v, r);
-      if (!std::isfinite(r.sum()) || scaled_norm(r) > 1e6 * std::max(n_best, 1.0)) {  // unstable: back off
+      const double n = scaled_norm(r);
+      if (!std::isfinite(n) || n > 1e3 * std::max(n_ref, n_best)) {  // unstable: back off, from rest
         q = q_best;
         vf.setZero();
         v.setZero();
         residual(q, zero_v_, r);
-        dt *= 0.25;
+        dt = 0.25 * std::min(dt, relaxation_step(q, Mf));
+        llt.compute(Mf);
+        n_ref = scaled_norm(r);
         ke_prev = 0.0;
         continue;
+      }
+      if (n > 10 * n_ref || (steps + 1) % 200 == 0) {  // the stiffness changed: a new step
+        dt = relaxation_step(q, Mf);
+        llt.compute(Mf);
+        n_ref = n;
       }
       if (ke < ke_prev) {  // past a peak of kinetic energy: stop, start from rest
         vf.setZero();
         v.setZero();
         residual(q, zero_v_, r);
-        const double n = scaled_norm(r);
-        if (n < n_best) {
-          n_best = n;
+        const double n0 = scaled_norm(r);
+        if (n0 < n_best) {
+          n_best = n0;
           q_best = q;
           r_best = r;
         }
-        if (n < 1e-2 * n_entry || converged(r)) {
+        if (n0 < 1e-2 * n_entry || converged(r)) {
           ++steps;
           break;
         }

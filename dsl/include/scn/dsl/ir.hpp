@@ -145,6 +145,8 @@ struct InitialState {
   std::vector<JointState> joints;
   std::vector<BodyPose> bodies;
   std::vector<WireState> wires;
+  bool statics = true;         // `statics = off`: start from the given positions as they are
+  SourceLoc statics_loc;
 };
 
 struct Model {

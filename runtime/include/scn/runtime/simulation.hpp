@@ -30,6 +30,7 @@
 #include "scn/dsl/ir.hpp"
 #include "scn/mbd/world.hpp"
 #include "scn/plugin/api.hpp"
+#include "scn/runtime/statics_step.hpp"
 #include "scn/scenario/models.hpp"
 
 namespace scn::runtime {
@@ -98,7 +99,8 @@ class WorldHost;
 class Simulation {
  public:
   /// Compiles the document (which must outlive the simulation); throws CompileError with
-  /// positions taken from `sources` (may be null).
+  /// positions taken from `sources` (may be null), and StaticsError when the initial statics
+  /// do not balance (no dynamics start from such a state).
   Simulation(const dsl::Document& doc, const dsl::SourceSet* sources, const Factories& factories);
   ~Simulation();
   Simulation(const Simulation&) = delete;
@@ -112,6 +114,8 @@ class Simulation {
 
   [[nodiscard]] mbd::World& world();
   [[nodiscard]] const scenario::ScenarioPlan& plan() const;
+  /// The statics solved before the dynamics (solved = false with `init { statics = off }`).
+  [[nodiscard]] const StaticsReport& statics() const;
 
  private:
   const dsl::Document& doc_;
