@@ -1078,7 +1078,7 @@ RunResult WorldHost::run(const RunOptions& o) {
     for (const WireResult& w : res.wires) {
       j["wires"].push_back({{"name", w.name}, {"max_tension", w.max_tension}, {"time_of_max", w.time_of_max}});
     }
-    j["statics"] = nlohmann::ordered_json::parse(statics_json(statics_));
+    j["statics"] = nlohmann::ordered_json::parse(statics_json(statics_, -1, false));
     j["statistics"] = {{"integrator", integrator_->name()},
                        {"integrator_steps", res.integrator_steps},
                        {"rhs_evaluations", res.rhs_evaluations},
@@ -1088,6 +1088,7 @@ RunResult WorldHost::run(const RunOptions& o) {
     write_file_atomically((fs::path(o.output_dir) / "summary.json").string(), j.dump(2) + "\n");
     nlohmann::ordered_json timing;
     timing["wall_seconds"] = res.wall_seconds;
+    if (statics_.solved) timing["statics_seconds"] = statics_.result.seconds;
     timing["scenario_seconds"] = res.end_time;
     timing["speed_vs_real_time"] = res.wall_seconds > 0 ? res.end_time / res.wall_seconds : 0.0;
     // Where the time went: integrating the World (dynamics, event location), sampling the

@@ -29,7 +29,7 @@ StaticsReport solve_initial_statics(mbd::World& world, mbd::VecX& x0,
   return rep;
 }
 
-std::string statics_json(const StaticsReport& rep, int indent) {
+std::string statics_json(const StaticsReport& rep, int indent, bool with_time) {
   nlohmann::ordered_json j;
   if (!rep.solved) {
     j["skipped"] = true;
@@ -42,7 +42,7 @@ std::string statics_json(const StaticsReport& rep, int indent) {
   j["residual_at"] = r.residual_at;
   j["iterations"] = r.iterations;
   j["method"] = r.method;
-  j["seconds"] = r.seconds;
+  if (with_time) j["seconds"] = r.seconds;
   j["unconstrained"] = r.unconstrained;
   j["wires"] = nlohmann::ordered_json::array();
   for (const auto& w : r.wires)

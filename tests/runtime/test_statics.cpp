@@ -144,7 +144,9 @@ TEST(RuntimeStatics, TableThreeStartsAtRestWithTheBlockWeightOnW1) {
   EXPECT_TRUE(summary["statics"]["converged"].get<bool>());
   EXPECT_NEAR(summary["statics"]["wires"][0]["tension"].get<double>() / W, 1.0, 1e-9);
   EXPECT_EQ(summary["statics"]["wires"][0]["name"], "W1");
-  for (const char* k : {"residual", "iterations", "method", "seconds", "contacts"}) EXPECT_TRUE(summary["statics"].contains(k)) << k;
+  for (const char* k : {"residual", "iterations", "method", "contacts"}) EXPECT_TRUE(summary["statics"].contains(k)) << k;
+  const auto timing = nlohmann::json::parse(std::ifstream(out / "timing.json"));
+  EXPECT_GE(timing["statics_seconds"].get<double>(), 0.0);
 }
 
 // The hook 30 m up, the block lashed to the ground by 2 m: the 15 m wire cannot reach it.

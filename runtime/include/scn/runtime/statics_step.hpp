@@ -48,7 +48,9 @@ StaticsReport solve_initial_statics(mbd::World& world, mbd::VecX& x0,
 /// {"converged", "residual", "residual_at", "iterations", "method", "seconds",
 ///  "unconstrained": [...], "wires": [{"name", "tension"}], "contacts": [{"name", "load"}]}
 /// as JSON text (one object, no trailing newline); {"skipped": true} when not solved.
-std::string statics_json(const StaticsReport& report, int indent = -1);
+/// with_time = false leaves out "seconds" (summary.json is the same bytes for the same input;
+/// the wall time goes to timing.json as "statics_seconds").
+std::string statics_json(const StaticsReport& report, int indent = -1, bool with_time = true);
 
 /// Lines for a terminal: method, residual, each wire's tension and each contact's load.
 std::string statics_text(const StaticsReport& report);
