@@ -57,6 +57,10 @@ std::string statics_text(const StaticsReport& rep) {
   const solve::StaticsResult& r = rep.result;
   std::ostringstream os;
   char buf[256];
+  if (r.residual_at.empty()) {
+    std::snprintf(buf, sizeof buf, "statics: nothing free (every coordinate is held by an action), %.3f ms\n", 1e3 * r.seconds);
+    return buf;
+  }
   std::snprintf(buf, sizeof buf, "statics: %s by %s in %d iterations, %.3f ms; max residual %.3g at %s\n",
                 r.converged ? "balanced" : "NOT balanced", r.method.c_str(), r.iterations, 1e3 * r.seconds, r.residual,
                 r.residual_at.empty() ? "-" : r.residual_at.c_str());
