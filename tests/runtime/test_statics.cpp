@@ -83,7 +83,7 @@ TEST(RuntimeStatics, BoxOnTheGroundCarriesItsWeightInTheContacts) {
   ASSERT_EQ(st.contacts.size(), 1u);
   const double W = 10e3 * kG;
   EXPECT_NEAR(st.contacts[0].load / W, 1.0, 1e-9);
-  RecordProperty("contact_load_error", std::to_string(std::abs(st.contacts[0].load / W - 1.0)));
+  RecordProperty("contact_load_error", ::testing::PrintToString(std::abs(st.contacts[0].load / W - 1.0)));
   mbd::World& w = sim.world();
   const mbd::BodyRef box = w.body("Box", "Box");
   EXPECT_NEAR(w.body_position(box).z(), 0.5 - W / (4 * 1e8), 1e-9);
@@ -126,7 +126,7 @@ TEST(RuntimeStatics, TableThreeStartsAtRestWithTheBlockWeightOnW1) {
   ASSERT_GE(rows.size(), 10u);
   const double W = 50e3 * 9.81;  // the example's gravity is 9.81 m/s²
   EXPECT_NEAR(rows[0][static_cast<std::size_t>(col("W1.tension"))] / W, 1.0, 1e-6);
-  RecordProperty("w1_tension_error", std::to_string(std::abs(sim.statics().result.wires[0].tension / W - 1.0)));
+  RecordProperty("w1_tension_error", ::testing::PrintToString(std::abs(sim.statics().result.wires[0].tension / W - 1.0)));
   // The drives move the tip at most at rate·(|tip − J1| + |tip − J2|) with both joints at
   // 0.1 deg/min (J1 at (0, 0, 2) m, J2 20 m along Link1 at 70 deg, the tip 15 m further):
   // about 1.4e-3 m/s. A block let go 1 m off its equilibrium (the guess) would reach m/s.

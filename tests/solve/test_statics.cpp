@@ -67,7 +67,7 @@ TEST(Statics, BlockOnOneWireSettlesAtTheStretch) {
   w.update(0.0, res.x);
   const Vec3 p_hook = w.point_position(BodyRef{mb, 0}, hook);
   EXPECT_NEAR(p_hook.z(), top.z() - L0 - stretch, 1e-9);
-  RecordProperty("hook_z_error_m", std::to_string(std::abs(p_hook.z() - (top.z() - L0 - stretch))));
+  RecordProperty("hook_z_error_m", ::testing::PrintToString(std::abs(p_hook.z() - (top.z() - L0 - stretch))));
   EXPECT_NEAR(p_hook.x(), top.x(), 1e-9);
   EXPECT_NEAR(p_hook.y(), top.y(), 1e-9);
   EXPECT_NEAR(wire.elongation(), stretch, 1e-9);
@@ -102,7 +102,7 @@ TEST(Statics, BeamOnTwoWiresSharesByLeverArms) {
   ASSERT_TRUE(res.converged) << res.message;
   w.update(0.0, res.x);
   EXPECT_NEAR(w1.total_tension() / (m * kG), T1 / (m * kG), 1e-9);
-  RecordProperty("share_error", std::to_string(std::abs(w1.total_tension() - T1) / (m * kG)));
+  RecordProperty("share_error", ::testing::PrintToString(std::abs(w1.total_tension() - T1) / (m * kG)));
   EXPECT_NEAR(w2.total_tension() / (m * kG), T2 / (m * kG), 1e-9);
   EXPECT_NEAR(w.body_euler_angles(BodyRef{mb, 0}).y(), 0.0, 1e-9);  // level
   const double stretch = T1 * L0 / EA1;
@@ -145,7 +145,7 @@ TEST(Statics, HeldArmWithHungBlockSettlesAtTheMomentBalance) {
   ASSERT_TRUE(res.converged) << res.message;
   w2.update(0.0, res.x);
   EXPECT_NEAR(w2.joint_position(a, 0), theta, 1e-9);
-  RecordProperty("angle_error_rad", std::to_string(std::abs(w2.joint_position(a, 0) - theta)));
+  RecordProperty("angle_error_rad", ::testing::PrintToString(std::abs(w2.joint_position(a, 0) - theta)));
   ASSERT_EQ(res.wires.size(), 1u);
   EXPECT_NEAR(res.wires[0].tension / (m2 * kG), 1.0, 1e-9);
 }
