@@ -227,6 +227,7 @@ void Compiler::integrator() {
 
 void Compiler::initial_state() {
   const dsl::InitialState& init = doc_.model.init;
+  spec_.statics = init.statics;
   for (const dsl::JointState& js : init.joints) spec_.joint_init.push_back({js.joint, js.position, js.velocity, where(js.loc)});
   for (const dsl::BodyPose& bp : init.bodies) {
     const dsl::Body* b = doc_.model.body(bp.body);

@@ -22,6 +22,17 @@ Host::Host(const RunSpec& spec, const Factories& factories)
   } catch (const std::exception& e) {
     throw CompileError(spec.integrator.origin + "integrator: " + e.what());
   }
+  if (spec.statics) {  // the init positions are the guess; the joints an action drives are held
+    std::vector<std::pair<int, int>> held;
+    for (const ActionSpec& a : spec.actions) {
+      const auto it = plant_.entities.find(a.target);
+      if (a.target_kind == plugin::TargetKind::joint && it != plant_.entities.end() &&
+          it->second.kind == plugin::TargetKind::joint)
+        held.emplace_back(it->second.multibody, it->second.joint);
+    }
+    statics_ = solve_initial_statics(plant_.world, plant_.x0, held, plant_.environment.gravity);
+    plant_.world.update(0.0, plant_.x0);
+  }
   integrator_->reset(0.0, plant_.x0);
   integrator_->set_step_observer([this](double t0, double t1) {
     if (step_hook_) step_hook_(t0, t1);

@@ -55,6 +55,7 @@ class Host final : public scenario::ScenarioHost, public plugin::ActorContext {
   void set_step_hook(StepHook h) { step_hook_ = std::move(h); }
   void set_log_hook(LogHook h) { log_ = std::move(h); }
   [[nodiscard]] double dynamics_seconds() const { return dynamics_seconds_; }
+  [[nodiscard]] const StaticsReport& statics() const { return statics_; }
   [[nodiscard]] int guard_firings(std::size_t g) const { return guard_fires_[g]; }
 
  private:
@@ -103,6 +104,7 @@ class Host final : public scenario::ScenarioHost, public plugin::ActorContext {
   double t_ = 0.0;
   bool pending_discontinuity_ = false;
   double dynamics_seconds_ = 0.0;
+  StaticsReport statics_;
   StepHook step_hook_;
   LogHook log_;
 };

@@ -98,6 +98,7 @@ void Simulation::reset() {
 }
 
 mbd::World& Simulation::world() { return host_->world(); }
+const StaticsReport& Simulation::statics() const { return host_->statics(); }
 const scenario::ScenarioPlan& Simulation::plan() const { return host_->plan(); }
 
 RunResult Simulation::run(const RunOptions& o) {
@@ -283,6 +284,7 @@ RunResult Simulation::run(const RunOptions& o) {
                             {"start", a.start >= 0 ? J(a.start) : J(nullptr)},
                             {"end", a.end >= 0 ? J(a.end) : J(nullptr)}});
   }
+  if (host.statics().solved) j["statics"] = J::parse(statics_json(host.statics(), -1, false));
   j["guards"] = J::array();
   for (const auto& [id, n] : res.guard_firings) j["guards"].push_back({{"id", id}, {"fired", n}});
   j["wires"] = J::array();
@@ -308,6 +310,7 @@ RunResult Simulation::run(const RunOptions& o) {
   timing["wall_seconds"] = res.wall_seconds;
   timing["scenario_seconds"] = res.end_time;
   timing["speed_vs_real_time"] = res.wall_seconds > 0 ? res.end_time / res.wall_seconds : 0.0;
+  if (host.statics().solved) timing["statics_seconds"] = host.statics().result.seconds;
   // Where the time went: integrating the World (dynamics, event location), recording (the
   // step observer: extrema and samples), and the rest — the DEVS kernel and the scenario.
   const double dynamics = host.dynamics_seconds() - recording_seconds;

@@ -7,3 +7,6 @@ scn_add_test(test_examples SOURCES test_examples.cpp
 # The run spec, observables through their declarations, results (defects of the first landing).
 scn_add_test(test_run_spec SOURCES test_run_spec.cpp
   DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static nlohmann_json::nlohmann_json)
+# The statics before the dynamics, with the shipped plug-ins.
+scn_add_test(test_runtime_statics SOURCES test_statics.cpp
+  DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static nlohmann_json::nlohmann_json)

@@ -141,6 +141,7 @@ struct RunSpec {
   std::vector<JointInit> joint_init;
   std::vector<BodyInit> body_init;
   std::vector<WireInit> wire_init;
+  bool statics = true;  ///< solve the static equilibrium before the dynamics (`init { statics }`)
   std::vector<ObservableSpec> observables;
   std::vector<ActionSpec> actions;
   std::vector<GuardSpec> guards;

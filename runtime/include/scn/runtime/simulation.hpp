@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "scn/runtime/run_spec.hpp"
+#include "scn/runtime/statics_step.hpp"
 
 namespace scn::runtime {
 
@@ -88,7 +89,9 @@ class Host;
 
 class Simulation {
  public:
-  /// Builds the plant and the scenario; throws CompileError naming the element.
+  /// Builds the plant and the scenario and solves the initial statics; throws CompileError
+  /// naming the element, and StaticsError when the statics do not balance (no dynamics start
+  /// from such a state).
   Simulation(RunSpec spec, const Factories& factories);
   ~Simulation();
   Simulation(const Simulation&) = delete;
@@ -99,6 +102,8 @@ class Simulation {
   RunResult run(const RunOptions& options);
   /// Back to the initial state, so the next run() replays the first exactly.
   void reset();
+  /// The statics solved before the dynamics (solved = false with `init { statics = off }`).
+  [[nodiscard]] const StaticsReport& statics() const;
 
   [[nodiscard]] mbd::World& world();
   [[nodiscard]] const scenario::ScenarioPlan& plan() const;
