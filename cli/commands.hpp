@@ -1,5 +1,6 @@
 #pragma once
 // Subcommands of `scn`, free of any command-line library: main.cpp parses the options.
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <utility>
@@ -50,6 +51,18 @@ struct RunOptions {
 // Exit code: 0 run completed, 1 errors in the file or a failed run (results so far are
 // kept), 2 unreadable file, 130 interrupted by Ctrl-C (results kept).
 int run(const RunOptions& options, std::ostream& out, std::ostream& err);
+
+struct ReportOptions {
+  std::string dir;                 // results folder written by `scn run`
+  std::string output;              // -o; empty: <dir>/report.html
+  std::string vtk_dir;             // --vtk: also write a VTK series (.vtp + scene.pvd) there
+  std::string scenario;            // --scenario: take the model and actor graph from this file
+                                   // when the folder has no model.json
+  std::size_t vtk_frames = 500;    // --vtk-frames
+  std::vector<std::string> plugin_path;
+};
+// Exit code: 0 written, 1 the folder (or the scenario) could not be read or is malformed.
+int report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 
 // "10", "10 s", "500 ms", "5 min", "2 h" → seconds; false for anything else or <= 0.
 bool parse_time(const std::string& text, double& seconds);

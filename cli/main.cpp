@@ -62,7 +62,18 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--hdf5", run.hdf5, "also write timeseries.h5 (written anyway above a million values)");
   run_cmd->add_option("--plugin-path", run.plugin_path, "a folder of plug-ins, searched first (repeatable)");
 
+  scn::cli::ReportOptions report;
+  auto* report_cmd = app.add_subcommand("report", "turn a results folder into one offline HTML page (and a VTK series)");
+  report_cmd->add_option("dir", report.dir, "results folder written by `scn run`")->required();
+  report_cmd->add_option("-o,--output", report.output, "HTML file (default: DIR/report.html)");
+  report_cmd->add_option("--vtk", report.vtk_dir, "also write a VTK series of bodies and wires for ParaView here");
+  report_cmd->add_option("--vtk-frames", report.vtk_frames, "frames of the VTK series at most (default 500)");
+  report_cmd->add_option("--scenario", report.scenario, "scenario file for the shapes and the actor graph when DIR has no model.json");
+  report_cmd->add_option("--plugin-path", report.plugin_path, "a folder of plug-ins, searched first (repeatable)");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*report_cmd) return scn::cli::report(report, std::cout, std::cerr);
 
   if (*run_cmd) {
     if (!parse_overrides(run_sets, run.overrides)) return 2;

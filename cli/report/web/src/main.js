@@ -1,0 +1,37 @@
+// The scn report page: reads the data embedded by `scn report` and draws everything.
+// Nothing is fetched: the page's Content-Security-Policy is default-src 'none'.
+import { renderVerdict } from './verdict.js';
+import { renderPlots } from './plots.js';
+import { renderGraph } from './graph.js';
+import { Replay, wireControls } from './scene.js';
+import { seconds } from './common.js';
+import { runSelfTest } from './selftest.js';
+
+const violations = [];
+document.addEventListener('securitypolicyviolation', (e) => violations.push(`${e.violatedDirective} ${e.blockedURI}`));
+
+function main() {
+  const data = JSON.parse(document.getElementById('scn-data').textContent);
+  const s = data.summary;
+  const stats = s.statistics || {};
+  document.getElementById('run').textContent =
+    `${s.end_reason || ''} at t = ${seconds(s.end_time)}` + (s.ok === false ? ` — FAILED: ${s.error || ''}` : '') +
+    ` · ${data.samples} samples` + (stats.integrator ? ` · ${stats.integrator}, ${stats.integrator_steps} steps` : '') +
+    (data.timing && data.timing.wall_seconds ? ` · ${data.timing.wall_seconds.toFixed(1)} s wall` : '');
+  renderVerdict(document.getElementById('verdict-table'), data);
+  const charts = renderPlots(document.getElementById('plots'), document.getElementById('gantt'),
+    document.getElementById('events-note'), data);
+  renderGraph(document.getElementById('graph'), document.getElementById('legend'), data);
+  let replay = null;
+  try {
+    replay = new Replay(document.getElementById('scene'), data);
+    wireControls(replay, data);
+    if (!data.model) document.getElementById('scene-note').textContent = 'no model.json: bodies drawn as markers, wires left out';
+  } catch (e) {
+    document.getElementById('scene-note').textContent = `3D view unavailable: ${e.message}`;
+  }
+  window.scnReport = { data, charts, replay, violations };
+  if (location.hash === '#selftest') runSelfTest(window.scnReport);
+}
+
+main();
