@@ -15,6 +15,8 @@ packages=(
   libspdlog-dev libfmt-dev # compiled logging
   nlohmann-json3-dev       # JSON output
   libhdf5-dev              # large result files
+  nodejs                   # scn report: bundles the page's script (npm packages below)
+  chromium                 # tests/report: the report opened in a headless browser
 )
 
 missing=()
@@ -22,15 +24,27 @@ for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "setup: all ${#packages[@]} packages present"
-  exit 0
-fi
+# npm comes with some builds of nodejs (which then conflict with Debian's npm package).
+command -v npm > /dev/null 2>&1 || dpkg-query -W -f='${Status}' npm 2>/dev/null | grep -q "install ok installed" || missing+=(npm)
 
-echo "setup: installing ${missing[*]}"
 SUDO=""
 [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
-echo "setup: done"
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+else
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  echo "setup: done"
+fi
+
+# The report page's npm packages (three.js, uPlot, dagre, esbuild), exactly as locked, into
+# cli/report/web/node_modules; the build bundles them into the page (cli/report/CMakeLists.txt).
+web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/cli/report/web"
+if [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+  echo "setup: npm ci in $web"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+else
+  echo "setup: report npm packages present"
+fi

@@ -31,7 +31,8 @@ function main() {
     document.getElementById('scene-note').textContent = `3D view unavailable: ${e.message}`;
   }
   window.scnReport = { data, charts, replay, violations };
-  if (location.hash === '#selftest') runSelfTest(window.scnReport);
+  // After the charts' first layout (uPlot sizes its canvases in a later task).
+  if (location.hash === '#selftest') setTimeout(() => runSelfTest(window.scnReport), 500);
 }
 
 main();
