@@ -11,7 +11,10 @@ const violations = [];
 document.addEventListener('securitypolicyviolation', (e) => violations.push(`${e.violatedDirective} ${e.blockedURI}`));
 
 function main() {
+  const started = performance.now();
   const data = JSON.parse(document.getElementById('scn-data').textContent);
+  const phases = { parse: performance.now() - started };
+  const mark = (name) => { phases[name] = performance.now() - started; };
   const s = data.summary;
   const stats = s.statistics || {};
   document.getElementById('run').textContent =
@@ -21,7 +24,9 @@ function main() {
   renderVerdict(document.getElementById('verdict-table'), data);
   const charts = renderPlots(document.getElementById('plots'), document.getElementById('gantt'),
     document.getElementById('events-note'), data);
+  mark('plots');
   renderGraph(document.getElementById('graph'), document.getElementById('legend'), data);
+  mark('graph');
   let replay = null;
   try {
     replay = new Replay(document.getElementById('scene'), data);
@@ -30,7 +35,8 @@ function main() {
   } catch (e) {
     document.getElementById('scene-note').textContent = `3D view unavailable: ${e.message}`;
   }
-  window.scnReport = { data, charts, replay, violations };
+  mark('scene');
+  window.scnReport = { phases, data, charts, replay, violations, render_ms: performance.now() - started };
   // After the charts' first layout (uPlot sizes its canvases in a later task).
   if (location.hash === '#selftest') setTimeout(() => runSelfTest(window.scnReport), 500);
 }

@@ -57,6 +57,8 @@ export function runSelfTest(r) {
     out.ok = false;
     out.errors.push(String(e && e.stack || e));
   }
+  out.render_ms = r.render_ms;
+  out.phases_ms = r.phases;
   out.resources = performance.getEntriesByType('resource').map(e => e.name);
   out.csp_violations = r.violations;
   const pre = document.getElementById('selftest');
