@@ -265,3 +265,25 @@ action A3 "again" { start after A1 & A2  do wire W1 rate = 0.1 m/min  until W1.l
   EXPECT_EQ(j["actions"][2]["trigger"]["kind"], "all");
   EXPECT_EQ(j["actions"][2]["trigger"]["args"].size(), 2u);
 }
+
+TEST(ReportPageHtml, TextFromTheRunCannotEndTheDataBlock) {
+  std::string assets;
+  try {
+    assets = scn::report::find_assets();
+  } catch (const scn::report::ReportError& e) {
+    GTEST_SKIP() << e.what();
+  }
+  const fs::path d = swinging_body("html", 20, 0, false);
+  scn::report::Results r = scn::report::read_results(d.string());
+  r.summary["actions"][0]["title"] = "</script><!-- <b> @@SCRIPT@@";
+  scn::report::PageOptions o;
+  o.assets_dir = assets;
+  const std::string page = scn::report::page_html(r, o);
+  const std::string open = "<script type=\"application/json\" id=\"scn-data\">";
+  const auto b = page.find(open) + open.size(), e = page.find("</script>", b);
+  ASSERT_NE(e, std::string::npos);
+  const Json back = Json::parse(page.substr(b, e - b));
+  EXPECT_EQ(back["summary"]["actions"][0]["title"], "</script><!-- <b> @@SCRIPT@@");
+  EXPECT_EQ(page.find("@@TITLE@@"), std::string::npos);  // every marker filled, once
+  EXPECT_NE(page.find("default-src 'none'"), std::string::npos);
+}

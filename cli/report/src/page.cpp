@@ -62,11 +62,22 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
   for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
 }
 
-// Replaces the one marker `m` in `page` by `text` (text is not searched again).
-void fill(std::string& page, const std::string& m, const std::string& text) {
-  const auto p = page.find(m);
-  if (p == std::string::npos) throw ReportError("report template has no marker " + m);
-  page.replace(p, m.size(), text);
+// The template with every @@NAME@@ replaced by values.at(NAME), in one pass over the template
+// (so text inserted for one marker is never searched for another).
+std::string fill(const std::string& tpl, const std::map<std::string, std::string>& values) {
+  std::string out;
+  std::size_t pos = 0;
+  for (;;) {
+    const std::size_t b = tpl.find("@@", pos);
+    if (b == std::string::npos) break;
+    const std::size_t e = tpl.find("@@", b + 2);
+    if (e == std::string::npos) break;
+    const auto it = values.find(tpl.substr(b + 2, e - b - 2));
+    if (it == values.end()) throw ReportError("report template: unknown marker " + tpl.substr(b, e + 2 - b));
+    out.append(tpl, pos, b - pos).append(it->second);
+    pos = e + 2;
+  }
+  return out.append(tpl, pos, std::string::npos);
 }
 
 struct Entities {
@@ -268,21 +279,18 @@ Json page_data(const Results& r, const PageOptions& o) {
 }
 
 std::string page_html(const Results& r, const PageOptions& o) {
-  std::string page = read_asset(o.assets_dir, "template.html");
+  const std::string tpl = read_asset(o.assets_dir, "template.html");
   std::string script = read_asset(o.assets_dir, "report.js");
   const std::string style = read_asset(o.assets_dir, "report.css");
   replace_all(script, "</script", "<\\/script");
   const Json d = page_data(r, o);
   std::string data = d.dump();
-  replace_all(data, "</", "<\\/");
+  // `<` only occurs inside JSON strings: escaped, no `</script` or `<!--` can end the block.
+  replace_all(data, "<", "\\u003c");
   std::string title = d["title"].get<std::string>();
   replace_all(title, "&", "&amp;");
   replace_all(title, "<", "&lt;");
-  replace_all(page, "@@TITLE@@", title);
-  fill(page, "@@STYLE@@", style);
-  fill(page, "@@DATA@@", data);
-  fill(page, "@@SCRIPT@@", script);
-  return page;
+  return fill(tpl, {{"TITLE", title}, {"STYLE", style}, {"DATA", data}, {"SCRIPT", script}});
 }
 
 std::string find_assets() {
