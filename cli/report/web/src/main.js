@@ -1,7 +1,7 @@
 // The scn report page: reads the data embedded by `scn report` and draws everything.
 // Nothing is fetched: the page's Content-Security-Policy is default-src 'none'.
 import { renderVerdict } from './verdict.js';
-import { renderPlots } from './plots.js';
+import { renderPlots, cursor } from './plots.js';
 import { renderGraph } from './graph.js';
 import { Replay, wireControls } from './scene.js';
 import { seconds } from './common.js';
@@ -30,7 +30,7 @@ function main() {
   let replay = null;
   try {
     replay = new Replay(document.getElementById('scene'), data);
-    wireControls(replay, data);
+    wireControls(replay, data, charts, cursor);
     if (!data.model) document.getElementById('scene-note').textContent = 'no model.json: bodies drawn as markers, wires left out';
   } catch (e) {
     document.getElementById('scene-note').textContent = `3D view unavailable: ${e.message}`;

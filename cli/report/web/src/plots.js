@@ -10,8 +10,19 @@ function eventTimes(data) {
   return [...set].sort((a, b) => a - b);
 }
 
+// The replay's time, drawn as a red line in every chart (set by the 3D view's slider).
+export const cursor = { t: null };
+
 function markEvents(times, tu) {
   return (u) => {
+    if (cursor.t !== null) {
+      const x = Math.round(u.valToPos(cursor.t * tu.factor, 'x', true)) + 0.5;
+      u.ctx.save();
+      u.ctx.strokeStyle = 'rgba(211,47,47,0.8)';
+      u.ctx.lineWidth = 1.5;
+      u.ctx.beginPath(); u.ctx.moveTo(x, u.bbox.top); u.ctx.lineTo(x, u.bbox.top + u.bbox.height); u.ctx.stroke();
+      u.ctx.restore();
+    }
     const ctx = u.ctx, { top, height } = u.bbox;
     ctx.save();
     ctx.strokeStyle = 'rgba(120,120,120,0.55)';

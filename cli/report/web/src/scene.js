@@ -156,7 +156,17 @@ export class Replay {
   render() { this.renderer.render(this.scene, this.camera); }
 }
 
-export function wireControls(replay, data) {
+export function wireControls(replay, data, charts = [], cursor = null) {
+  // The charts show the replay's time; redrawn at most every 100 ms while playing.
+  let lastRedraw = 0;
+  const follow = (t, force) => {
+    if (!cursor) return;
+    cursor.t = t;
+    const now = performance.now();
+    if (!force && now - lastRedraw < 100) return;
+    lastRedraw = now;
+    for (const c of charts) c.redraw(false, false);
+  };
   const slider = document.getElementById('slider'), play = document.getElementById('play');
   const label = document.getElementById('time'), speed = document.getElementById('speed');
   const t0 = data.t0, t1 = data.t1, span = Math.max(t1 - t0, 1e-9);
@@ -165,6 +175,7 @@ export function wireControls(replay, data) {
     const t = t0 + span * (Number(slider.value) / Number(slider.max));
     replay.setTime(t);
     show(t);
+    follow(t, true);
   });
   let playing = false, last = 0;
   const step = (now) => {
@@ -178,6 +189,7 @@ export function wireControls(replay, data) {
     replay.setTime(t);
     slider.value = String(Math.round(Number(slider.max) * (t - t0) / span));
     show(t);
+    follow(t, !playing);
     if (playing) requestAnimationFrame(step);
   };
   play.addEventListener('click', () => {
