@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "plugin_support.hpp"
 #include "scn/dsl/frontend.hpp"
+#include "scn/report/model_json.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
 
@@ -106,6 +107,14 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   std::signal(SIGINT, prev_int);
   std::signal(SIGTERM, prev_term);
   std::signal(SIGHUP, prev_hup);
+  // The model's shapes, wires and actor graph for `scn report`.
+  if (!o.output_dir.empty()) {
+    try {
+      runtime::write_model_json(o.output_dir, runtime::describe_model(loaded.doc));
+    } catch (const std::exception& e) {
+      err << "scn: warning: model.json not written: " << e.what() << "\n";
+    }
+  }
 
   out << o.file << ": " << r.end_reason << " at t = " << seconds_text(r.end_time) << " s\n";
   out << "  " << std::left << std::setw(12) << "action" << std::setw(15) << "outcome" << std::right << std::setw(12)

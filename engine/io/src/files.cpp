@@ -29,7 +29,7 @@ void write_atomically(const std::string& path, const std::string& text) {
 
 const std::vector<std::string>& result_files() {
   static const std::vector<std::string> names = {
-      "timeseries.csv", "timeseries.json", "timeseries.h5", "events.jsonl", "summary.json", "timing.json"};
+      "timeseries.csv", "timeseries.json", "timeseries.h5", "events.jsonl", "summary.json", "timing.json", "model.json"};
   return names;
 }
 
