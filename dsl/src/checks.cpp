@@ -259,18 +259,21 @@ void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnost
     if ((acts[i].target_kind == TargetKind::joint || acts[i].target_kind == TargetKind::wire) && plan.actions[i].start)
       by_target[acts[i].target].push_back(i);
   for (auto& [target, list] : by_target) {
-    std::sort(list.begin(), list.end(), [&](std::size_t x, std::size_t y) { return *plan.actions[x].start < *plan.actions[y].start; });
-    for (std::size_t k = 0; k < list.size(); ++k)
-      for (std::size_t m = k + 1; m < list.size(); ++m) {
-        const PlannedAction& a = plan.actions[list[k]];
-        const PlannedAction& b = plan.actions[list[m]];
-        const double a_end = a.end.value_or(INFINITY);
-        if (*b.start >= a_end - 1e-9) break;
+    std::stable_sort(list.begin(), list.end(), [&](std::size_t x, std::size_t y) { return *plan.actions[x].start < *plan.actions[y].start; });
+    // One sweep in start order: each action is reported once, against the earlier action on
+    // the same target that runs longest (all pairs were O(n^2) messages for n drives at once).
+    std::size_t longest = list.front();
+    for (std::size_t m = 1; m < list.size(); ++m) {
+      const PlannedAction& a = plan.actions[longest];
+      const PlannedAction& b = plan.actions[list[m]];
+      const double a_end = a.end.value_or(INFINITY);
+      if (*b.start < a_end - 1e-9)
         out.error("L09", acts[list[m]].target_loc.valid() ? acts[list[m]].target_loc : acts[list[m]].loc,
                   "'" + b.id + "' and '" + a.id + "' drive " + target + " at the same time (from " + seconds(*b.start) +
                       (a.end ? " until " + seconds(a_end) : std::string()) + ")",
                   "order them with 'start after " + a.id + "'");
-      }
+      if (b.end.value_or(INFINITY) > a_end) longest = list[m];
+    }
   }
 
   // L12: interrupts of actions that never run.
@@ -297,7 +300,8 @@ void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnost
   }
 
   // L11: without a stop condition every end condition needs a time bound or a planned end.
-  if (!doc.scenario.stop)
+  // A stop condition that failed to resolve (already an error) still counts as written.
+  if (!doc.scenario.stop && !doc.scenario.stop_loc.valid())
     for (std::size_t i = 0; i < acts.size(); ++i) {
       const auto& a = acts[i];
       if (!a.until || has_time_bound(*a.until) || plan.actions[i].duration || plan.actions[i].unreachable) continue;

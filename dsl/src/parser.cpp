@@ -4,6 +4,8 @@
 
 #include <boost/spirit/home/x3.hpp>
 #include <cctype>
+#include <functional>
+#include <string>
 #include <type_traits>
 
 namespace scn::dsl {
@@ -11,7 +13,39 @@ namespace {
 
 namespace x3 = boost::spirit::x3;
 
-struct BaseTag;  // context entry: first byte of the file, to turn iterators into offsets
+struct BaseTag;   // context entry: first byte of the file, to turn iterators into offsets
+struct DepthTag;  // context entry: current nesting depth (parentheses, not, -, blocks)
+
+// Raised when nesting goes deeper than kMaxNesting: the grammar recurses on the C++ stack.
+struct TooDeep {
+  const char* where;
+};
+
+// nest[p]: p one nesting level deeper; refuses to go past kMaxNesting.
+template <class Subject>
+struct NestDirective : x3::unary_parser<Subject, NestDirective<Subject>> {
+  using base_type = x3::unary_parser<Subject, NestDirective<Subject>>;
+  static bool const is_pass_through_unary = true;
+  constexpr NestDirective(Subject const& s) : base_type(s) {}
+  template <class It, class Ctx, class RCtx, class Attr>
+  bool parse(It& first, It const& last, Ctx const& ctx, RCtx& rctx, Attr& attr) const {
+    int& depth = x3::get<DepthTag>(ctx).get();
+    if (depth >= kMaxNesting) throw TooDeep{first};
+    struct Leave {
+      int& d;
+      ~Leave() { --d; }
+    } leave{++depth};
+    return this->subject.parse(first, last, ctx, rctx, attr);
+  }
+};
+struct NestGen {
+  template <class Subject>
+  constexpr NestDirective<typename x3::extension::as_parser<Subject>::value_type> operator[](
+      Subject const& s) const {
+    return {x3::as_parser(s)};
+  }
+};
+constexpr NestGen nest{};
 
 // Skips blanks and `#` comments starting at `p`.
 const char* skip_blank(const char* p, const char* end) {
@@ -156,12 +190,12 @@ const auto number_def = number_value >> unit_suffix;
 const auto ref_def = free_name >> *('.' >> name_str);
 const auto all_done_def =
     x3::raw[x3::lexeme[x3::lit("all") >> +x3::space >> x3::lit("done") >> !idchar]][set_all_done];
-const auto call_def = free_name >> '(' >> -(expr % ',') > ')';
-const auto vector_def = '[' > (expr % ',') > ']' > unit_suffix;
+const auto call_def = free_name >> '(' >> nest[-(expr % ',')] > ')';
+const auto vector_def = '[' > nest[expr % ','] > ']' > unit_suffix;
 const auto primary_def =
-    number | all_done | call | ref | string_lit | vector | ('(' > expr > ')');
-const auto unary_minus_def = x3::string("-") > factor;
-const auto unary_elapsed_def = kws("elapsed") > factor;
+    number | all_done | call | ref | string_lit | vector | ('(' > nest[expr] > ')');
+const auto unary_minus_def = x3::string("-") > nest[factor];
+const auto unary_elapsed_def = kws("elapsed") > nest[factor];
 const auto factor_def = unary_minus | unary_elapsed | primary;
 const auto mul_tail_def = (x3::string("*") | x3::string("/")) > factor;
 const auto term_def = factor >> *mul_tail;
@@ -171,7 +205,7 @@ const auto rel_tail_def = (x3::string("<=") | x3::string(">=") | x3::string("=="
                            x3::string("!=") | x3::string("<") | x3::string(">") |
                            kws("reaches")) > arith;
 const auto relation_def = arith >> x3::repeat(0, 1)[rel_tail];
-const auto unary_not_def = kws("not") > not_expr;
+const auto unary_not_def = kws("not") > nest[not_expr];
 const auto not_expr_def = unary_not | relation;
 const auto and_tail_def = kws("and") > not_expr;
 const auto and_expr_def = not_expr >> *and_tail;
@@ -182,7 +216,7 @@ const auto property_def = ref >> '=' > expr;
 const auto point_decl_def = kw("point") > ident > '=' > expr;
 const auto item_def = point_decl | property | block;
 const auto block_close_def = x3::lit('}');
-const auto block_def = ident >> *ident >> '{' > *item > block_close;
+const auto block_def = ident >> *ident >> '{' > nest[*item] > block_close;
 
 const auto import_target_def =
     (string_text >> x3::attr(std::string())) | (x3::attr(std::string()) >> dotted_text);
@@ -195,7 +229,7 @@ const auto instance_decl_def =
     kw("instance") > ident > '=' > ident > '(' > -(property % ',') > ')';
 
 const auto time_atom_def = kws("at") > arith;
-const auto trigger_atom_def = time_atom | (kw("after") > ident) | ident | ('(' > trigger > ')');
+const auto trigger_atom_def = time_atom | (kw("after") > ident) | ident | ('(' > nest[trigger] > ')');
 const auto trigger_and_tail_def = x3::char_('&') > trigger_atom;
 const auto trigger_and_def = trigger_atom >> *trigger_and_tail;
 const auto trigger_or_tail_def = x3::char_('|') > trigger_and;
@@ -263,6 +297,12 @@ const char* recover(const char* stmt_start, const char* p, const char* base, con
   return end;
 }
 
+std::string too_deep_message() {
+  return "nesting deeper than " + std::to_string(kMaxNesting) +
+         " levels (parentheses, brackets, 'not', unary '-', trigger groups or blocks); "
+         "split the expression into parameters";
+}
+
 }  // namespace
 
 ast::File parse_file(std::string_view text, int file_index, Diagnostics& diags) {
@@ -270,7 +310,8 @@ ast::File parse_file(std::string_view text, int file_index, Diagnostics& diags) 
   const char* const base = text.data();
   const char* const end = base + text.size();
   const char* it = base;
-  const auto parser = x3::with<BaseTag>(base)[statement];
+  int depth = 0;
+  const auto parser = x3::with<DepthTag>(std::ref(depth))[x3::with<BaseTag>(base)[statement]];
   while (true) {
     it = skip_blank(it, end);
     if (it == end) break;
@@ -288,7 +329,11 @@ ast::File parse_file(std::string_view text, int file_index, Diagnostics& diags) 
     } catch (const x3::expectation_failure<const char*>& e) {
       fail_at = skip_blank(e.where(), end);
       message = "expected " + e.which() + ", found " + token_at(fail_at, end);
+    } catch (const TooDeep& e) {
+      fail_at = e.where;
+      message = too_deep_message();
     }
+    depth = 0;
     diags.error("L01", SourceLoc{file_index, static_cast<std::size_t>(fail_at - base)}, message);
     it = recover(stmt_start, fail_at, base, end);
   }
@@ -299,12 +344,16 @@ bool parse_expression(std::string_view text, ast::Expr& out, std::string& error)
   const char* const base = text.data();
   const char* const end = base + text.size();
   const char* it = base;
+  int depth = 0;
   try {
-    const bool ok = x3::phrase_parse(it, end, x3::with<BaseTag>(base)[expr], skipper, out);
+    const bool ok = x3::phrase_parse(
+        it, end, x3::with<DepthTag>(std::ref(depth))[x3::with<BaseTag>(base)[expr]], skipper, out);
     if (ok && skip_blank(it, end) == end) return true;
     error = "unexpected " + token_at(skip_blank(it, end), end);
   } catch (const x3::expectation_failure<const char*>& e) {
     error = "expected " + e.which() + ", found " + token_at(e.where(), end);
+  } catch (const TooDeep&) {
+    error = too_deep_message();
   }
   return false;
 }

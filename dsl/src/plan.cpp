@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <map>
@@ -118,10 +119,31 @@ class Planner {
       }
       return false;
     };
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (std::size_t i = 0; i < acts.size(); ++i)
-        if (!live[i] && eval(acts[i].trigger)) live[i] = changed = true;
+    // One sweep in file order, then a worklist: an action that turns live re-checks only the
+    // actions that wait for it (repeated sweeps were O(n^2) on a chain written backwards).
+    std::vector<std::vector<std::size_t>> dependents(acts.size());
+    for (std::size_t i = 0; i < acts.size(); ++i) {
+      std::vector<std::size_t> refs;
+      collect_refs(acts[i].trigger, refs);
+      for (const std::size_t r : refs) dependents[r].push_back(i);
+    }
+    std::deque<std::size_t> work;
+    std::vector<bool> queued(acts.size(), false);
+    auto turned_live = [&](std::size_t i) {
+      live[i] = true;
+      for (const std::size_t d : dependents[i])
+        if (!live[d] && !queued[d]) {
+          queued[d] = true;
+          work.push_back(d);
+        }
+    };
+    for (std::size_t i = 0; i < acts.size(); ++i)
+      if (!live[i] && eval(acts[i].trigger)) turned_live(i);
+    while (!work.empty()) {
+      const std::size_t i = work.front();
+      work.pop_front();
+      queued[i] = false;
+      if (!live[i] && eval(acts[i].trigger)) turned_live(i);
     }
     for (std::size_t i = 0; i < acts.size(); ++i) plan_.actions[i].can_start = live[i];
   }
@@ -208,10 +230,17 @@ class Planner {
     const std::size_t n = acts.size();
     settled_.assign(n, false);
     std::vector<std::vector<std::size_t>> dependents(n);
+    // Unsettled predecessors that can start: a trigger is pending while any is left, so it is
+    // evaluated again only when the count reaches zero (a 10 000-way join was O(n^2)).
+    std::vector<std::size_t> waiting(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       std::vector<std::size_t> refs;
       collect_refs(acts[i].trigger, refs);
-      for (const std::size_t r : refs) dependents[r].push_back(i);
+      for (const std::size_t r : refs)
+        if (plan_.actions[r].can_start) {
+          dependents[r].push_back(i);
+          ++waiting[i];
+        }
     }
     using Entry = std::pair<double, std::size_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
@@ -240,7 +269,8 @@ class Planner {
       settle(i, eval(acts[i].trigger, true));
       settled_[i] = true;
       ++done;
-      for (const std::size_t dep : dependents[i]) try_queue(dep, false);
+      for (const std::size_t dep : dependents[i])
+        if (--waiting[dep] == 0) try_queue(dep, false);
     }
   }
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -50,6 +51,9 @@ std::string describe(Dimension dim) {
 }
 
 namespace {
+
+// Longest path through a condition's tree; deeper is an error (every pass over it recurses).
+constexpr int kMaxExprHeight = 256;
 
 // A constant value while resolving the model.
 struct Value {
@@ -628,11 +632,42 @@ std::optional<Expr> Resolver::cond_op(const std::string& op, Expr a, Expr b, Sou
     }
     return c;
   }
-  e.args = {std::move(a), std::move(b)};
+  // Not `args = {a, b}`: an initializer list copies, which made a chain of n terms O(n^2).
+  e.height = 1 + std::max(a.height, b.height);
+  if (e.height > kMaxExprHeight) {
+    diags_.error("L01", at, "expression too deep: more than " + std::to_string(kMaxExprHeight) +
+                                " operations on one path",
+                 "split it, e.g. into several guards or actions");
+    return std::nullopt;
+  }
+  e.args.reserve(2);
+  e.args.push_back(std::move(a));
+  e.args.push_back(std::move(b));
   return e;
 }
 
 std::optional<Expr> Resolver::cond(int file, const ast::Expr& ex, const Scope& scope) {
+  // `and` and `or` are associative: a chain becomes a balanced tree, log2(n) deep, so that
+  // an `or` of 8 000 terms neither overflows a recursive pass nor hits kMaxExprHeight.
+  if (ex.rest.size() > 2 && (ex.rest.front().op == "and" || ex.rest.front().op == "or")) {
+    std::vector<std::optional<Expr>> terms;
+    terms.reserve(ex.rest.size() + 1);
+    terms.push_back(cond(file, ex.first, scope));
+    for (const auto& op : ex.rest) terms.push_back(cond(file, op.operand, scope));
+    for (const auto& t : terms)
+      if (!t) return std::nullopt;
+    std::function<std::optional<Expr>(std::size_t, std::size_t)> join =
+        [&](std::size_t lo, std::size_t hi) -> std::optional<Expr> {
+      if (hi - lo == 1) return std::move(terms[lo]);
+      const std::size_t mid = lo + (hi - lo) / 2;
+      auto a = join(lo, mid);
+      auto b = join(mid, hi);
+      if (!a || !b) return std::nullopt;
+      const ast::Operation& op = ex.rest[mid - 1];
+      return cond_op(op.op, std::move(*a), std::move(*b), loc(file, op));
+    };
+    return join(0, terms.size());
+  }
   auto acc = cond(file, ex.first, scope);
   for (const auto& op : ex.rest) {
     auto rhs = cond(file, op.operand, scope);
@@ -709,6 +744,7 @@ std::optional<Expr> Resolver::cond(int file, const ast::Operand& o, const Scope&
         e.dim = d::time;
         return e;
       }
+      e.height = 1 + x->height;
       e.args.push_back(std::move(*x));
       return e;
     }
@@ -1643,14 +1679,14 @@ void Resolver::resolve() {
       } else if (const auto* g = boost::get<ast::GuardDecl>(&st)) {
         if (seen.insert(g->id.name).second) guard(u.file, *g);
       } else if (const auto* s = boost::get<ast::StopDecl>(&st)) {
-        if (doc_.scenario.stop) {
+        if (doc_.scenario.stop_loc.valid()) {
           diags_.error("L03", loc(u.file, *s), "a second stop condition (first at " + where(doc_.scenario.stop_loc) + ")");
           continue;
         }
+        doc_.scenario.stop_loc = loc(u.file, *s);
         if (auto c = cond(u.file, s->condition, Scope{})) {
           if (!c->is_boolean()) diags_.error("L08", c->loc, "stop needs a condition, e.g. 'stop when all done'");
           doc_.scenario.stop = std::move(*c);
-          doc_.scenario.stop_loc = loc(u.file, *s);
         }
       }
     }

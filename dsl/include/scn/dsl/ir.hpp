@@ -182,6 +182,7 @@ struct Expr {
   std::string observable;      // observable: angle, length, tension ...
   std::vector<Expr> args;
   SourceLoc loc;
+  int height = 1;              // nodes on the longest path down from here (resolve bounds it)
   bool is_boolean() const;
 };
 
