@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "plugin_support.hpp"
 #include "scn/dsl/frontend.hpp"
+#include "scn/dsl/text.hpp"
 
 namespace scn::cli {
 
@@ -45,7 +46,7 @@ int lint(const LintOptions& options, std::ostream& out, std::ostream& err) {
     root["files"] = files;
     root["errors"] = errors;
     root["warnings"] = warnings;
-    out << root.dump(2) << "\n";
+    out << dsl::json_text(root) << "\n";
   } else if (errors + warnings > 0) {
     out << errors << " error(s), " << warnings << " warning(s)\n";
   }

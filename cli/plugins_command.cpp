@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "plugin_support.hpp"
+#include "scn/dsl/text.hpp"
 
 namespace scn::cli {
 
@@ -119,7 +120,7 @@ int plugins(const PluginsOptions& options, std::ostream& out, std::ostream& err)
     root["forces"] = forces;
     root["errors"] = p->report.errors;
     root["warnings"] = p->report.warnings;
-    out << root.dump(2) << "\n";
+    out << dsl::json_text(root) << "\n";
   } else {
     out << "plug-in search path:\n";
     for (const auto& d : p->search_path) {

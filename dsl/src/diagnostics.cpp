@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "scn/dsl/text.hpp"
+
 namespace scn::dsl {
 
 int SourceSet::add(std::string path, std::string text, SourceLoc imported_at) {
@@ -11,8 +13,10 @@ int SourceSet::add(std::string path, std::string text, SourceLoc imported_at) {
   f.text = std::move(text);
   f.imported_at = imported_at;
   f.line_starts.push_back(0);
+  // A line ends at LF, CRLF or a lone CR (old Mac files).
   for (std::size_t i = 0; i < f.text.size(); ++i)
-    if (f.text[i] == '\n') f.line_starts.push_back(i + 1);
+    if (f.text[i] == '\n' || (f.text[i] == '\r' && (i + 1 == f.text.size() || f.text[i + 1] != '\n')))
+      f.line_starts.push_back(i + 1);
   files_.push_back(std::move(f));
   return static_cast<int>(files_.size()) - 1;
 }
@@ -22,7 +26,10 @@ std::pair<int, int> SourceSet::line_col(SourceLoc loc) const {
   const auto& starts = file(loc.file).line_starts;
   const auto it = std::upper_bound(starts.begin(), starts.end(), loc.offset);
   const auto line = static_cast<int>(it - starts.begin());
-  const auto col = static_cast<int>(loc.offset - starts[static_cast<std::size_t>(line - 1)]) + 1;
+  const std::size_t begin = starts[static_cast<std::size_t>(line - 1)];
+  const std::string_view text = file(loc.file).text;
+  const std::size_t offset = std::min(loc.offset, text.size());
+  const auto col = static_cast<int>(utf8_length(text.substr(begin, offset - begin))) + 1;
   return {line, col};
 }
 
@@ -31,7 +38,7 @@ std::string SourceSet::line_text(SourceLoc loc) const {
   const auto& f = file(loc.file);
   const auto [line, col] = line_col(loc);
   const std::size_t begin = f.line_starts[static_cast<std::size_t>(line - 1)];
-  std::size_t end = f.text.find('\n', begin);
+  std::size_t end = f.text.find_first_of("\r\n", begin);
   if (end == std::string::npos) end = f.text.size();
   return f.text.substr(begin, end - begin);
 }
@@ -80,26 +87,45 @@ std::string format_text(const SourceSet& sources, const Diagnostic& d) {
   std::string out;
   if (d.loc.valid()) {
     const auto [line, col] = sources.line_col(d.loc);
-    out += sources.file(d.loc.file).path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": ";
+    out += valid_utf8(sources.file(d.loc.file).path) + ":" + std::to_string(line) + ":" + std::to_string(col) + ": ";
   } else {
     out += "scn: ";
   }
-  out += std::string(severity_name(d.severity)) + ": " + d.message + " [" + d.code + "]\n";
+  out += std::string(severity_name(d.severity)) + ": " + valid_utf8(d.message) + " [" + d.code + "]\n";
   if (d.loc.valid()) {
-    const std::string text = sources.line_text(d.loc);
-    const auto col = sources.line_col(d.loc).second;
-    out += "  " + text + "\n  ";
-    // Keep tabs so the caret lines up under the source.
-    for (int i = 0; i < col - 1 && i < static_cast<int>(text.size()); ++i)
-      out += text[static_cast<std::size_t>(i)] == '\t' ? '\t' : ' ';
-    out += "^\n";
+    // The source line in code points (a caret never splits a character); a long line is
+    // shown as a window around the column.
+    const std::string line = valid_utf8(sources.line_text(d.loc));
+    const auto col = static_cast<std::size_t>(sources.line_col(d.loc).second);
+    std::vector<std::string_view> chars;
+    for (std::size_t i = 0; i < line.size();) {
+      const std::size_t n = std::max<std::size_t>(1, utf8_sequence(line, i));
+      chars.push_back(std::string_view(line).substr(i, n));
+      i += n;
+    }
+    constexpr std::size_t kWindow = 120;
+    std::size_t first = 0;
+    if (chars.size() > kWindow && col > kWindow / 2) first = std::min(col - kWindow / 2, chars.size() - kWindow / 2);
+    const std::size_t last = std::min(chars.size(), first + kWindow);
+    std::string shown, caret;
+    if (first > 0) {
+      shown += "...";
+      caret += "   ";
+    }
+    for (std::size_t i = first; i < last; ++i) {
+      shown += chars[i];
+      // Keep tabs so the caret lines up under the source.
+      if (i + 1 < col) caret += chars[i] == "\t" ? '\t' : ' ';
+    }
+    if (last < chars.size()) shown += "...";
+    out += "  " + shown + "\n  " + caret + "^\n";
   }
-  if (!d.hint.empty()) out += "  hint: " + d.hint + "\n";
+  if (!d.hint.empty()) out += "  hint: " + valid_utf8(d.hint) + "\n";
   // The import chain, innermost first.
   for (SourceLoc at = d.loc.valid() ? sources.file(d.loc.file).imported_at : SourceLoc{};
        at.valid(); at = sources.file(at.file).imported_at) {
     const auto [line, col] = sources.line_col(at);
-    out += "  note: imported from " + sources.file(at.file).path + ":" + std::to_string(line) +
+    out += "  note: imported from " + valid_utf8(sources.file(at.file).path) + ":" + std::to_string(line) +
            ":" + std::to_string(col) + "\n";
   }
   return out;
@@ -132,7 +158,7 @@ std::string format_json(const SourceSet& sources, const std::vector<Diagnostic>&
   root["diagnostics"] = list;
   root["errors"] = errors;
   root["warnings"] = warnings;
-  return root.dump(2) + "\n";
+  return json_text(root) + "\n";
 }
 
 std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates) {

@@ -2,7 +2,10 @@
 // definitions are heavy templates, and keeping them here keeps every other file cheap to build.
 #include "parser.hpp"
 
+#include "scn/dsl/text.hpp"
+
 #include <boost/spirit/home/x3.hpp>
+#include <algorithm>
 #include <cctype>
 #include <functional>
 #include <string>
@@ -53,7 +56,7 @@ const char* skip_blank(const char* p, const char* end) {
     if (std::isspace(static_cast<unsigned char>(*p))) {
       ++p;
     } else if (*p == '#') {
-      while (p != end && *p != '\n') ++p;
+      while (p != end && *p != '\n' && *p != '\r') ++p;
     } else {
       break;
     }
@@ -265,9 +268,10 @@ std::string token_at(const char* p, const char* end) {
     while (q != end && (std::isalnum(static_cast<unsigned char>(*q)) || *q == '_' || *q == '.'))
       ++q;
   } else {
-    ++q;
+    // A whole character, never half of a multi-byte one.
+    q += std::max<std::size_t>(1, utf8_sequence(std::string_view(p, static_cast<std::size_t>(end - p)), 0));
   }
-  return "'" + std::string(p, q) + "'";
+  return "'" + valid_utf8(std::string_view(p, static_cast<std::size_t>(q - p))) + "'";
 }
 
 bool starts_statement(const char* p, const char* end) {
@@ -287,9 +291,9 @@ bool starts_statement(const char* p, const char* end) {
 // Next line that starts (in column 1) with a statement keyword. When the error is itself at
 // the start of such a line (`param a =` followed by `param b = 2 m`), resume right there.
 const char* recover(const char* stmt_start, const char* p, const char* base, const char* end) {
-  if (p != stmt_start && p != end && (p == base || p[-1] == '\n') && starts_statement(p, end)) return p;
+  if (p != stmt_start && p != end && (p == base || p[-1] == '\n' || p[-1] == '\r') && starts_statement(p, end)) return p;
   while (p != end) {
-    while (p != end && *p != '\n') ++p;
+    while (p != end && *p != '\n' && *p != '\r') ++p;
     if (p == end) break;
     ++p;
     if (starts_statement(p, end)) return p;

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "scn/dsl/manifests.hpp"
+#include "scn/dsl/text.hpp"
 
 namespace scn::dsl {
 
@@ -527,7 +528,7 @@ std::string plan_json(const Plan& plan) {
   root["actions"] = list;
   root["total_s"] = opt(plan.total);
   root["critical_path"] = plan.critical_path;
-  return root.dump(2) + "\n";
+  return json_text(root) + "\n";
 }
 
 std::string plan_dot(const Document& doc, const Plan& plan) {

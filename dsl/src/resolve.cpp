@@ -52,6 +52,9 @@ std::string describe(Dimension dim) {
 
 namespace {
 
+// Largest source file read; a device such as /dev/zero would otherwise fill the memory.
+constexpr std::size_t kMaxSourceBytes = std::size_t{64} << 20;
+
 // Longest path through a condition's tree; deeper is an error (every pass over it recurses).
 constexpr int kMaxExprHeight = 256;
 
@@ -90,6 +93,8 @@ class Resolver {
 
   bool load_root(const std::string& path, std::string text);
   void resolve();
+  // An import could not be found or read: what it declares is unknown.
+  bool failed_imports() const { return failed_imports_; }
 
  private:
   struct Unit {
@@ -162,17 +167,37 @@ class Resolver {
   std::map<std::string, Entity> entities_;
   std::map<std::string, SourceLoc> unit_decls_;
   std::map<std::string, SourceLoc> scenario_names_;
+  bool failed_imports_ = false;
 };
 
 // ---- loading ------------------------------------------------------------------------------
 
-bool read_text(const std::string& path, std::string& text) {
+// Reads a whole source: a regular file, or a pipe or device (`/dev/stdin`, `<(...)`) read in
+// chunks up to kMaxSourceBytes. A folder, a missing file or an endless stream is an error.
+bool read_text(const std::string& path, std::string& text, std::string* error = nullptr) {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) return fail("cannot read file '" + path + "': no such file");
+  if (fs::is_directory(st)) return fail("'" + path + "' is a folder, not a scenario file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  text = ss.str();
-  return static_cast<bool>(in) || in.eof();
+  if (!in) return fail("cannot read file '" + path + "': permission denied or not readable");
+  text.clear();
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxSourceBytes)
+      return fail("'" + path + "' is larger than " + std::to_string(kMaxSourceBytes >> 20) +
+                  " MiB; is it a scenario file?");
+  }
+  if (in.bad()) return fail("cannot read file '" + path + "': read error");
+  // A UTF-8 byte order mark is not part of the text.
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  return true;
 }
 
 std::string Resolver::find_import(const ast::Import& imp, int file, std::string& shown) const {
@@ -191,7 +216,9 @@ std::string Resolver::find_import(const ast::Import& imp, int file, std::string&
 
 void Resolver::load(const std::string& path, std::string text, SourceLoc imported_at) {
   const int file = out_.sources.add(path, std::move(text), imported_at);
-  loaded_.insert(fs::weakly_canonical(path).string());
+  std::error_code canon_ec;  // a pipe (/dev/fd/63) has no canonical path: keep it as given
+  const fs::path canon_path = fs::weakly_canonical(path, canon_ec);
+  loaded_.insert(canon_ec ? path : canon_path.string());
   ast::File parsed = parse_file(out_.sources.file(file).text, file, diags_);
   // Imports first, so that their units, parameters and templates are known.
   for (const auto& st : parsed.statements) {
@@ -202,8 +229,13 @@ void Resolver::load(const std::string& path, std::string text, SourceLoc importe
     std::error_code ec;
     const std::string canon = fs::weakly_canonical(target, ec).string();
     if (loaded_.count(canon)) continue;  // imported once; also breaks import cycles
-    std::string imported;
-    if (!read_text(target, imported)) {
+    std::string imported, why;
+    if (fs::exists(target, ec) && !read_text(target, imported, &why)) {
+      diags_.error("L02", loc(file, *imp), "cannot import " + shown + ": " + why);
+      failed_imports_ = true;
+      continue;
+    }
+    if (!fs::exists(target, ec)) {
       std::vector<std::string> known;
       const std::string dir = options_.stdlib_dir.empty() ? default_stdlib_dir() : options_.stdlib_dir;
       if (imp->file.empty() && fs::is_directory(dir, ec))
@@ -213,6 +245,7 @@ void Resolver::load(const std::string& path, std::string text, SourceLoc importe
       const std::string near = nearest_name(imp->module, known);
       diags_.error("L02", loc(file, *imp), "cannot find import " + shown,
                    near.empty() ? "looked for " + target : "did you mean '" + near + "'?");
+      failed_imports_ = true;
       continue;
     }
     load(target, std::move(imported), loc(file, *imp));
@@ -1740,22 +1773,34 @@ std::string default_stdlib_dir() {
 
 LoadResult load_text(const std::string& path, std::string text, const LoadOptions& options) {
   LoadResult out;
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
   static const ManifestRegistry builtin = builtin_manifests();
   const ManifestRegistry& manifests = options.manifests ? *options.manifests : builtin;
   Resolver r(out, manifests, options);
   r.load_root(path, std::move(text));
   r.resolve();
-  if (options.run_checks) run_checks(out.doc, manifests, out.diagnostics);
+  if (r.failed_imports()) {
+    // Names, units and templates of a missing import are unknown: every later error would be
+    // a consequence. Keep syntax errors and the import errors themselves.
+    Diagnostics kept;
+    for (const auto& d : out.diagnostics.all())
+      if (d.code == "L01" || d.message.rfind("cannot find import", 0) == 0 || d.message.rfind("cannot import", 0) == 0)
+        kept.error(d.code, d.loc, d.message, d.hint);
+    out.diagnostics = std::move(kept);
+    out.sources_complete = false;
+  } else if (options.run_checks) {
+    run_checks(out.doc, manifests, out.diagnostics);
+  }
   out.diagnostics.sort();
   return out;
 }
 
 LoadResult load_file(const std::string& path, const LoadOptions& options) {
-  std::string text;
-  if (!read_text(path, text)) {
+  std::string text, why;
+  if (!read_text(path, text, &why)) {
     LoadResult out;
     out.unreadable = true;
-    out.diagnostics.error("L00", {}, "cannot read file '" + path + "'");
+    out.diagnostics.error("L00", {}, why);
     return out;
   }
   return load_text(path, std::move(text), options);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "scn/dsl/text.hpp"
 #include "scn/mbd/forces.hpp"
 #include "scn/solve/integrator.hpp"
 #include "scn/solve/system.hpp"
@@ -1069,7 +1070,7 @@ RunResult WorldHost::run(const RunOptions& o) {
                        {"devs_transitions", res.devs_transitions},
                        {"devs_events", res.devs_events},
                        {"samples", res.samples}};
-    write_file_atomically((fs::path(o.output_dir) / "summary.json").string(), j.dump(2) + "\n");
+    write_file_atomically((fs::path(o.output_dir) / "summary.json").string(), dsl::json_text(j) + "\n");
     nlohmann::ordered_json timing;
     timing["wall_seconds"] = res.wall_seconds;
     timing["scenario_seconds"] = res.end_time;
@@ -1079,7 +1080,7 @@ RunResult WorldHost::run(const RunOptions& o) {
     timing["profile"] = {{"dynamics_seconds", dynamics_seconds_},
                          {"recording_seconds", recording_seconds_},
                          {"devs_and_scenario_seconds", res.wall_seconds - dynamics_seconds_ - recording_seconds_}};
-    write_file_atomically((fs::path(o.output_dir) / "timing.json").string(), timing.dump(2) + "\n");
+    write_file_atomically((fs::path(o.output_dir) / "timing.json").string(), dsl::json_text(timing) + "\n");
   }
   return res;
 }

@@ -24,6 +24,7 @@ struct LoadResult {
   SourceSet sources;
   Diagnostics diagnostics;
   bool unreadable = false;      // a root file could not be read
+  bool sources_complete = true; // false when an import was missing (later checks skipped)
 };
 
 // Parses and resolves one root file.
