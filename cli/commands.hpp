@@ -51,9 +51,6 @@ struct RunOptions {
 // kept), 2 unreadable file, 130 interrupted by Ctrl-C (results kept).
 int run(const RunOptions& options, std::ostream& out, std::ostream& err);
 
-// "10", "10 s", "500 ms", "5 min", "2 h" → seconds; false for anything else or <= 0.
-bool parse_time(const std::string& text, double& seconds);
-
 // Splits "name=value"; false when there is no '='.
 bool split_override(const std::string& text, std::pair<std::string, std::string>& out);
 

@@ -28,26 +28,6 @@ std::string seconds_text(double s) {
 
 }  // namespace
 
-bool parse_time(const std::string& text, double& seconds) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  std::string unit = text.substr(used);
-  unit.erase(0, unit.find_first_not_of(' '));
-  double f = 0;
-  if (unit.empty() || unit == "s") f = 1;
-  else if (unit == "ms") f = 1e-3;
-  else if (unit == "min") f = 60;
-  else if (unit == "h") f = 3600;
-  else return false;
-  seconds = v * f;
-  return std::isfinite(seconds) && seconds > 0;
-}
-
 int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   auto plugins = load_plugins(o.plugin_path);
   print_report(plugins->report, err);

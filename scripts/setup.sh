@@ -15,6 +15,7 @@ packages=(
   libspdlog-dev libfmt-dev # compiled logging
   nlohmann-json3-dev       # JSON output
   libhdf5-dev              # large result files
+  clang                    # libFuzzer target (scripts/fuzz.sh)
 )
 
 missing=()

@@ -93,6 +93,8 @@ class Resolver {
 
   bool load_root(const std::string& path, std::string text);
   void resolve();
+  // A constant expression of a pseudo file (command-line values).
+  Value constant(int file, const ast::Expr& e) { return eval(file, e, Scope{}); }
   // An import could not be found or read: what it declares is unknown.
   bool failed_imports() const { return failed_imports_; }
 
@@ -1769,6 +1771,31 @@ std::string default_stdlib_dir() {
   if (fs::is_directory(SCN_DEFAULT_STDLIB_DIR, ec)) return SCN_DEFAULT_STDLIB_DIR;
 #endif
   return "stdlib";
+}
+
+bool parse_duration(const std::string& text, double& seconds, std::string& error) {
+  LoadResult scratch;
+  LoadOptions options;
+  static const ManifestRegistry builtin = builtin_manifests();
+  Resolver r(scratch, builtin, options);
+  const int file = scratch.sources.add("<command line>", text);
+  ast::Expr e;
+  if (!parse_expression(scratch.sources.file(file).text, e, error)) return false;
+  const Value v = r.constant(file, e);
+  if (scratch.diagnostics.error_count() > 0) {
+    error = scratch.diagnostics.all().front().message;
+    return false;
+  }
+  if (v.kind != Value::Kind::quantity || !(v.bare || v.dim == d::time)) {
+    error = "expected a time, got " + (v.kind == Value::Kind::quantity ? describe(v.dim) : std::string("no number"));
+    return false;
+  }
+  if (!std::isfinite(v.si) || v.si <= 0) {
+    error = "expected a time > 0";
+    return false;
+  }
+  seconds = v.si;
+  return true;
 }
 
 LoadResult load_text(const std::string& path, std::string text, const LoadOptions& options) {

@@ -35,6 +35,11 @@ LoadResult load_text(const std::string& path, std::string text, const LoadOption
 // Runs the lint checks on a resolved document (load_* calls it when run_checks is set).
 void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnostics& out);
 
+// A duration from the command line (`--until`, `--record`), read by the language's own number
+// and unit grammar: "600 s", "10 min", "2 h", "1.5 h + 10 min"; a bare number is seconds.
+// False, with the reason, for anything else (`0x10`, another dimension), <= 0, or not finite.
+bool parse_duration(const std::string& text, double& seconds, std::string& error);
+
 // Default stdlib folder, see LoadOptions::stdlib_dir.
 std::string default_stdlib_dir();
 
