@@ -48,7 +48,8 @@ struct RunOptions {
   std::vector<std::string> plugin_path;
 };
 // Exit code: 0 run completed, 1 errors in the file or a failed run (results so far are
-// kept), 2 unreadable file, 130 interrupted by Ctrl-C (results kept).
+// kept), 2 could not run (unreadable file, results folder not writable: checked before
+// t = 0), 128 + n stopped by signal n — SIGINT 130, SIGHUP 129, SIGTERM 143 (results kept).
 int run(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 // Splits "name=value"; false when there is no '='.

@@ -5,11 +5,16 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
 #include <unistd.h>
 
 #include "commands.hpp"
 #include "plugin_support.hpp"
 #include "scn/dsl/frontend.hpp"
+#include "scn/dsl/text.hpp"
 #include "scn/runtime/simulation.hpp"
 
 namespace scn::cli {
@@ -17,8 +22,46 @@ namespace scn::cli {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
 
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
+// SIGINT, SIGTERM and SIGHUP all stop the run cleanly: results so far are written and the
+// summary names the signal. Lock-free atomics only (async-signal-safe).
+extern "C" void on_stop_signal(int s) {
+  g_signal.store(s);
+  g_interrupted.store(true);
+}
+
+// Creates the results folder and writes a small file into it, so that a folder that cannot
+// be written (a regular file in the way, read-only, a full disk) is an error before t = 0.
+bool probe_output(const std::string& dir, std::string& why) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    why = "'" + dir + "' exists and is not a folder";
+    return false;
+  }
+  fs::create_directories(dir, ec);
+  if (ec) {
+    why = "cannot create folder '" + dir + "': " + ec.message();
+    return false;
+  }
+  const fs::path probe = fs::path(dir) / (".scn-write-probe-" + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) {
+    why = "cannot write into '" + dir + "': " + std::strerror(errno);
+    return false;
+  }
+  const std::string bytes(4096, '\n');
+  const bool ok = ::write(fd, bytes.data(), bytes.size()) == static_cast<ssize_t>(bytes.size()) && ::fsync(fd) == 0;
+  const int write_errno = errno;
+  ::close(fd);
+  fs::remove(probe, ec);
+  if (!ok) {
+    why = "cannot write into '" + dir + "': " + std::strerror(write_errno);
+    return false;
+  }
+  return true;
+}
 
 std::string seconds_text(double s) {
   std::ostringstream os;
@@ -42,6 +85,10 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
     err << "scn: " << o.file << ": " << loaded.diagnostics.error_count()
         << " error(s); nothing was run (see `scn lint " << o.file << "`)\n";
     return 1;
+  }
+  if (std::string why; !o.output_dir.empty() && !probe_output(o.output_dir, why)) {
+    err << "scn: error: " << why << "; nothing was run (choose another folder with -o)\n";
+    return 2;
   }
 
   const plugin::Registry& reg = plugins->registry;
@@ -67,9 +114,21 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   ro.progress = !o.quiet && isatty(STDERR_FILENO);
   ro.hdf5 = o.hdf5;
   ro.interrupt = &g_interrupted;
-  auto previous = std::signal(SIGINT, on_sigint);
-  const runtime::RunResult r = sim->run(ro);
-  std::signal(SIGINT, previous);
+  ro.interrupt_signal = &g_signal;
+  const int signals[] = {SIGINT, SIGTERM, SIGHUP};
+  struct sigaction stop {}, previous[3];
+  stop.sa_handler = on_stop_signal;
+  sigemptyset(&stop.sa_mask);
+  for (int k = 0; k < 3; ++k) sigaction(signals[k], &stop, &previous[k]);
+  runtime::RunResult r;
+  try {
+    r = sim->run(ro);
+  } catch (const std::exception& e) {
+    for (int k = 0; k < 3; ++k) sigaction(signals[k], &previous[k], nullptr);
+    err << "scn: error: " << dsl::valid_utf8(e.what()) << "\n";
+    return 1;
+  }
+  for (int k = 0; k < 3; ++k) sigaction(signals[k], &previous[k], nullptr);
 
   out << o.file << ": " << r.end_reason << " at t = " << seconds_text(r.end_time) << " s\n";
   out << "  " << std::left << std::setw(12) << "action" << std::setw(15) << "outcome" << std::right << std::setw(12)
@@ -91,7 +150,7 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
     err << "scn: error: " << r.error << "\n";
     return 1;
   }
-  if (r.end_reason.rfind("interrupted", 0) == 0) return 130;
+  if (r.end_reason.rfind("interrupted", 0) == 0) return 128 + (g_signal.load() ? g_signal.load() : SIGINT);
   return 0;
 }
 

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "scn/dsl/text.hpp"
+#include "scn/runtime/interrupt.hpp"
 #include "scn/mbd/forces.hpp"
 #include "scn/solve/integrator.hpp"
 #include "scn/solve/system.hpp"
@@ -1003,7 +1004,7 @@ RunResult WorldHost::run(const RunOptions& o) {
         if (o.interrupt && o.interrupt->load()) {
           runner.stop();
           runner.run(runner.time());
-          res.end_reason = "interrupted (Ctrl-C)";
+          res.end_reason = interrupt_reason(o.interrupt_signal ? o.interrupt_signal->load() : SIGINT);
           break;
         }
         if (o.progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {

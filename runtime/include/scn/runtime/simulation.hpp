@@ -67,6 +67,7 @@ struct RunOptions {
   bool hdf5 = false;                // also write timeseries.h5 (always when large)
   std::size_t hdf5_threshold = 1'000'000;  // values in the time series above which HDF5 is written
   const std::atomic<bool>* interrupt = nullptr;  // set (e.g. by Ctrl-C) to stop cleanly
+  const std::atomic<int>* interrupt_signal = nullptr;  // the signal that set it (end reason)
 };
 
 struct ActionResult {
