@@ -334,7 +334,7 @@ ast::File parse_file(std::string_view text, int file_index, Diagnostics& diags) 
       fail_at = skip_blank(e.where(), end);
       message = "expected " + e.which() + ", found " + token_at(fail_at, end);
     } catch (const TooDeep& e) {
-      fail_at = e.where;
+      fail_at = skip_blank(e.where, end);
       message = too_deep_message();
     }
     depth = 0;
