@@ -394,6 +394,10 @@ Value Resolver::eval_number(int file, const ast::Number& n) {
   }
   v.si *= q->si;
   v.dim = q->dim;
+  if (!std::isfinite(v.si)) {
+    diags_.error("L18", v.loc, "number out of range: " + n.unit + " makes it larger than 1.8e308 in SI");
+    v.kind = Value::Kind::invalid;
+  }
   return v;
 }
 
@@ -410,6 +414,11 @@ Value Resolver::combine(const std::string& op, Value a, Value b, SourceLoc at) {
     r.si = op == "*" ? a.si * b.si : a.si / b.si;
     r.dim = op == "*" ? a.dim * b.dim : a.dim / b.dim;
     r.bare = a.bare && b.bare;
+    if (!std::isfinite(r.si)) {
+      diags_.error("L18", at, op == "/" && b.si == 0 ? "division by zero: the value is not a finite number"
+                                                     : "the value overflows (not a finite number)");
+      r.kind = Value::Kind::invalid;
+    }
     return r;
   }
   if (!(a.dim == b.dim)) {

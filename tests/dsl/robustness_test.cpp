@@ -172,3 +172,24 @@ TEST(Robustness, DurationsUseTheLanguage) {
 
 }  // namespace
 }  // namespace scn::dsl
+
+namespace scn::dsl {
+namespace {
+
+void expect_l18(const std::string& text, const std::string& message, int col) {
+  const LoadResult r = test::load(text);
+  ASSERT_EQ(r.diagnostics.all().size(), 1u) << test::all_text(r);
+  const Diagnostic& d = r.diagnostics.all()[0];
+  EXPECT_EQ(d.code, "L18");
+  EXPECT_EQ(d.message, message);
+  EXPECT_EQ(r.sources.line_col(d.loc).second, col);
+}
+
+TEST(InvalidValues, NotFinite) {
+  expect_l18("param a = 0 t / 0\n", "division by zero: the value is not a finite number", 15);  // at the /
+  expect_l18("param a = 1 deg/s / 0\n", "division by zero: the value is not a finite number", 19);
+  expect_l18("param a = 1e308 h\n", "number out of range: h makes it larger than 1.8e308 in SI", 11);
+}
+
+}  // namespace
+}  // namespace scn::dsl
