@@ -50,7 +50,8 @@ struct RunOptions {
   std::vector<std::string> plugin_path;
 };
 // Exit code: 0 run completed, 1 errors in the file or a failed run (results so far are
-// kept), 2 unreadable file, 130 interrupted by Ctrl-C (results kept).
+// kept), 2 could not run (unreadable file, results folder not writable: checked before
+// t = 0), 128 + n stopped by signal n — SIGINT 130, SIGHUP 129, SIGTERM 143 (results kept).
 int run(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 struct StaticsOptions {
@@ -74,8 +75,6 @@ struct ReportOptions {
 // Exit code: 0 written, 1 the folder (or the scenario) could not be read or is malformed.
 int report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 
-// "10", "10 s", "500 ms", "5 min", "2 h" → seconds; false for anything else or <= 0.
-bool parse_time(const std::string& text, double& seconds);
 
 // Splits "name=value"; false when there is no '='.
 bool split_override(const std::string& text, std::pair<std::string, std::string>& out);

@@ -5,6 +5,10 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
 #include <unistd.h>
 
 #include "commands.hpp"
@@ -12,15 +16,52 @@
 #include "scn/dsl/frontend.hpp"
 #include "scn/report/model_json.hpp"
 #include "scn/runtime/compile.hpp"
+#include "scn/dsl/text.hpp"
 #include "scn/runtime/simulation.hpp"
 
 namespace scn::cli {
 
 namespace {
 
-std::atomic<int> g_interrupted{0};
+std::atomic<int> g_signal{0};  // the signal that stops the run (0: none)
 
-extern "C" void on_signal(int sig) { g_interrupted.store(sig); }
+// SIGINT, SIGTERM and SIGHUP all stop the run cleanly: results so far are written and the
+// summary names the signal. Lock-free atomics only (async-signal-safe).
+extern "C" void on_stop_signal(int s) {
+  g_signal.store(s);
+}
+
+// Creates the results folder and writes a small file into it, so that a folder that cannot
+// be written (a regular file in the way, read-only, a full disk) is an error before t = 0.
+bool probe_output(const std::string& dir, std::string& why) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    why = "'" + dir + "' exists and is not a folder";
+    return false;
+  }
+  fs::create_directories(dir, ec);
+  if (ec) {
+    why = "cannot create folder '" + dir + "': " + ec.message();
+    return false;
+  }
+  const fs::path probe = fs::path(dir) / (".scn-write-probe-" + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) {
+    why = "cannot write into '" + dir + "': " + std::strerror(errno);
+    return false;
+  }
+  const std::string bytes(4096, '\n');
+  const bool ok = ::write(fd, bytes.data(), bytes.size()) == static_cast<ssize_t>(bytes.size()) && ::fsync(fd) == 0;
+  const int write_errno = errno;
+  ::close(fd);
+  fs::remove(probe, ec);
+  if (!ok) {
+    why = "cannot write into '" + dir + "': " + std::strerror(write_errno);
+    return false;
+  }
+  return true;
+}
 
 std::string seconds_text(double s) {
   std::ostringstream os;
@@ -29,26 +70,6 @@ std::string seconds_text(double s) {
 }
 
 }  // namespace
-
-bool parse_time(const std::string& text, double& seconds) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  std::string unit = text.substr(used);
-  unit.erase(0, unit.find_first_not_of(' '));
-  double f = 0;
-  if (unit.empty() || unit == "s") f = 1;
-  else if (unit == "ms") f = 1e-3;
-  else if (unit == "min") f = 60;
-  else if (unit == "h") f = 3600;
-  else return false;
-  seconds = v * f;
-  return std::isfinite(seconds) && seconds > 0;
-}
 
 int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   auto plugins = load_plugins(o.plugin_path);
@@ -64,6 +85,10 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
     err << "scn: " << o.file << ": " << loaded.diagnostics.error_count()
         << " error(s); nothing was run (see `scn lint " << o.file << "`)\n";
     return 1;
+  }
+  if (std::string why; !o.output_dir.empty() && !probe_output(o.output_dir, why)) {
+    err << "scn: error: " << why << "; nothing was run (choose another folder with -o)\n";
+    return 2;
   }
 
   const plugin::Registry& reg = plugins->registry;
@@ -89,24 +114,21 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   ro.progress = !o.quiet && isatty(STDERR_FILENO);
   ro.hdf5 = o.hdf5;
   ro.log_polls = o.log_polls;
-  ro.interrupt = &g_interrupted;
-  // SIGINT, SIGTERM and SIGHUP end the run cleanly: results kept, the summary says which.
-  auto prev_int = std::signal(SIGINT, on_signal);
-  auto prev_term = std::signal(SIGTERM, on_signal);
-  auto prev_hup = std::signal(SIGHUP, on_signal);
+  ro.interrupt = &g_signal;
+  const int signals[] = {SIGINT, SIGTERM, SIGHUP};
+  struct sigaction stop {}, previous[3];
+  stop.sa_handler = on_stop_signal;
+  sigemptyset(&stop.sa_mask);
+  for (int k = 0; k < 3; ++k) sigaction(signals[k], &stop, &previous[k]);
   runtime::RunResult r;
   try {
     r = sim->run(ro);
   } catch (const std::exception& e) {
-    std::signal(SIGINT, prev_int);
-    std::signal(SIGTERM, prev_term);
-    std::signal(SIGHUP, prev_hup);
-    err << "scn: error: " << e.what() << "\n";
-    return 2;
+    for (int k = 0; k < 3; ++k) sigaction(signals[k], &previous[k], nullptr);
+    err << "scn: error: " << dsl::valid_utf8(e.what()) << "\n";
+    return 1;
   }
-  std::signal(SIGINT, prev_int);
-  std::signal(SIGTERM, prev_term);
-  std::signal(SIGHUP, prev_hup);
+  for (int k = 0; k < 3; ++k) sigaction(signals[k], &previous[k], nullptr);
   // The model's shapes, wires and actor graph for `scn report`.
   if (!o.output_dir.empty()) {
     try {
@@ -137,7 +159,7 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
     err << "scn: error: " << r.error << "\n";
     return 1;
   }
-  if (r.end_reason.rfind("interrupted", 0) == 0) return 130;
+  if (r.end_reason.rfind("interrupted", 0) == 0) return 128 + (g_signal.load() ? g_signal.load() : SIGINT);
   return 0;
 }
 

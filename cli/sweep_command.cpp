@@ -145,9 +145,9 @@ int sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
 
   for (const auto* t : {&o.until, &o.record}) {
     double s = 0;
-    if (!t->empty() && !parse_time(*t, s)) {
-      e << "scn: error: " << (t == &o.until ? "--until" : "--record") << " expects a time such as 600, 10 min or 2 h, got '"
-        << *t << "'\n";
+    std::string why;
+    if (!t->empty() && !dsl::parse_duration(*t, s, why)) {
+      e << "scn: error: " << (t == &o.until ? "--until" : "--record") << ": " << why << "\n";
       return fail_all(2);
     }
   }

@@ -18,6 +18,7 @@ packages=(
   libopenmpi-dev openmpi-bin  # scn sweep across the ranks of a cluster (optional at build time)
   nodejs                   # scn report: bundles the page's script (npm packages below)
   chromium                 # tests/report: the report opened in a headless browser
+  clang                    # libFuzzer target (scripts/fuzz.sh)
 )
 
 missing=()

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -52,6 +53,12 @@ std::string describe(Dimension dim) {
 
 namespace {
 
+// Largest source file read; a device such as /dev/zero would otherwise fill the memory.
+constexpr std::size_t kMaxSourceBytes = std::size_t{64} << 20;
+
+// Longest path through a condition's tree; deeper is an error (every pass over it recurses).
+constexpr int kMaxExprHeight = 256;
+
 // A constant value while resolving the model.
 struct Value {
   enum class Kind { invalid, quantity, vector, symbol, string, call };
@@ -87,6 +94,10 @@ class Resolver {
 
   bool load_root(const std::string& path, std::string text);
   void resolve();
+  // A constant expression of a pseudo file (command-line values).
+  Value constant(int file, const ast::Expr& e) { return eval(file, e, Scope{}); }
+  // An import could not be found or read: what it declares is unknown.
+  bool failed_imports() const { return failed_imports_; }
 
  private:
   struct Unit {
@@ -162,17 +173,37 @@ class Resolver {
   std::map<std::string, Entity> entities_;
   std::map<std::string, SourceLoc> unit_decls_;
   std::map<std::string, SourceLoc> scenario_names_;
+  bool failed_imports_ = false;
 };
 
 // ---- loading ------------------------------------------------------------------------------
 
-bool read_text(const std::string& path, std::string& text) {
+// Reads a whole source: a regular file, or a pipe or device (`/dev/stdin`, `<(...)`) read in
+// chunks up to kMaxSourceBytes. A folder, a missing file or an endless stream is an error.
+bool read_text(const std::string& path, std::string& text, std::string* error = nullptr) {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) return fail("cannot read file '" + path + "': no such file");
+  if (fs::is_directory(st)) return fail("'" + path + "' is a folder, not a scenario file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  text = ss.str();
-  return static_cast<bool>(in) || in.eof();
+  if (!in) return fail("cannot read file '" + path + "': permission denied or not readable");
+  text.clear();
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxSourceBytes)
+      return fail("'" + path + "' is larger than " + std::to_string(kMaxSourceBytes >> 20) +
+                  " MiB; is it a scenario file?");
+  }
+  if (in.bad()) return fail("cannot read file '" + path + "': read error");
+  // A UTF-8 byte order mark is not part of the text.
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  return true;
 }
 
 std::string Resolver::find_import(const ast::Import& imp, int file, std::string& shown) const {
@@ -191,7 +222,9 @@ std::string Resolver::find_import(const ast::Import& imp, int file, std::string&
 
 void Resolver::load(const std::string& path, std::string text, SourceLoc imported_at) {
   const int file = out_.sources.add(path, std::move(text), imported_at);
-  loaded_.insert(fs::weakly_canonical(path).string());
+  std::error_code canon_ec;  // a pipe (/dev/fd/63) has no canonical path: keep it as given
+  const fs::path canon_path = fs::weakly_canonical(path, canon_ec);
+  loaded_.insert(canon_ec ? path : canon_path.string());
   ast::File parsed = parse_file(out_.sources.file(file).text, file, diags_);
   // Imports first, so that their units, parameters and templates are known.
   for (const auto& st : parsed.statements) {
@@ -202,8 +235,13 @@ void Resolver::load(const std::string& path, std::string text, SourceLoc importe
     std::error_code ec;
     const std::string canon = fs::weakly_canonical(target, ec).string();
     if (loaded_.count(canon)) continue;  // imported once; also breaks import cycles
-    std::string imported;
-    if (!read_text(target, imported)) {
+    std::string imported, why;
+    if (fs::exists(target, ec) && !read_text(target, imported, &why)) {
+      diags_.error("L02", loc(file, *imp), "cannot import " + shown + ": " + why);
+      failed_imports_ = true;
+      continue;
+    }
+    if (!fs::exists(target, ec)) {
       std::vector<std::string> known;
       const std::string dir = options_.stdlib_dir.empty() ? default_stdlib_dir() : options_.stdlib_dir;
       if (imp->file.empty() && fs::is_directory(dir, ec))
@@ -213,6 +251,7 @@ void Resolver::load(const std::string& path, std::string text, SourceLoc importe
       const std::string near = nearest_name(imp->module, known);
       diags_.error("L02", loc(file, *imp), "cannot find import " + shown,
                    near.empty() ? "looked for " + target : "did you mean '" + near + "'?");
+      failed_imports_ = true;
       continue;
     }
     load(target, std::move(imported), loc(file, *imp));
@@ -359,6 +398,10 @@ Value Resolver::eval_number(int file, const ast::Number& n) {
   }
   v.si *= q->si;
   v.dim = q->dim;
+  if (!std::isfinite(v.si)) {
+    diags_.error("L18", v.loc, "number out of range: " + n.unit + " makes it larger than 1.8e308 in SI");
+    v.kind = Value::Kind::invalid;
+  }
   return v;
 }
 
@@ -375,6 +418,11 @@ Value Resolver::combine(const std::string& op, Value a, Value b, SourceLoc at) {
     r.si = op == "*" ? a.si * b.si : a.si / b.si;
     r.dim = op == "*" ? a.dim * b.dim : a.dim / b.dim;
     r.bare = a.bare && b.bare;
+    if (!std::isfinite(r.si)) {
+      diags_.error("L18", at, op == "/" && b.si == 0 ? "division by zero: the value is not a finite number"
+                                                     : "the value overflows (not a finite number)");
+      r.kind = Value::Kind::invalid;
+    }
     return r;
   }
   if (!(a.dim == b.dim)) {
@@ -665,11 +713,42 @@ std::optional<Expr> Resolver::cond_op(const std::string& op, Expr a, Expr b, Sou
     }
     return c;
   }
-  e.args = {std::move(a), std::move(b)};
+  // Not `args = {a, b}`: an initializer list copies, which made a chain of n terms O(n^2).
+  e.height = 1 + std::max(a.height, b.height);
+  if (e.height > kMaxExprHeight) {
+    diags_.error("L01", at, "expression too deep: more than " + std::to_string(kMaxExprHeight) +
+                                " operations on one path",
+                 "split it, e.g. into several guards or actions");
+    return std::nullopt;
+  }
+  e.args.reserve(2);
+  e.args.push_back(std::move(a));
+  e.args.push_back(std::move(b));
   return e;
 }
 
 std::optional<Expr> Resolver::cond(int file, const ast::Expr& ex, const Scope& scope) {
+  // `and` and `or` are associative: a chain becomes a balanced tree, log2(n) deep, so that
+  // an `or` of 8 000 terms neither overflows a recursive pass nor hits kMaxExprHeight.
+  if (ex.rest.size() > 2 && (ex.rest.front().op == "and" || ex.rest.front().op == "or")) {
+    std::vector<std::optional<Expr>> terms;
+    terms.reserve(ex.rest.size() + 1);
+    terms.push_back(cond(file, ex.first, scope));
+    for (const auto& op : ex.rest) terms.push_back(cond(file, op.operand, scope));
+    for (const auto& t : terms)
+      if (!t) return std::nullopt;
+    std::function<std::optional<Expr>(std::size_t, std::size_t)> join =
+        [&](std::size_t lo, std::size_t hi) -> std::optional<Expr> {
+      if (hi - lo == 1) return std::move(terms[lo]);
+      const std::size_t mid = lo + (hi - lo) / 2;
+      auto a = join(lo, mid);
+      auto b = join(mid, hi);
+      if (!a || !b) return std::nullopt;
+      const ast::Operation& op = ex.rest[mid - 1];
+      return cond_op(op.op, std::move(*a), std::move(*b), loc(file, op));
+    };
+    return join(0, terms.size());
+  }
   auto acc = cond(file, ex.first, scope);
   for (const auto& op : ex.rest) {
     auto rhs = cond(file, op.operand, scope);
@@ -746,6 +825,7 @@ std::optional<Expr> Resolver::cond(int file, const ast::Operand& o, const Scope&
         e.dim = d::time;
         return e;
       }
+      e.height = 1 + x->height;
       e.args.push_back(std::move(*x));
       return e;
     }
@@ -1691,14 +1771,14 @@ void Resolver::resolve() {
       } else if (const auto* g = boost::get<ast::GuardDecl>(&st)) {
         if (seen.insert(g->id.name).second) guard(u.file, *g);
       } else if (const auto* s = boost::get<ast::StopDecl>(&st)) {
-        if (doc_.scenario.stop) {
+        if (doc_.scenario.stop_loc.valid()) {
           diags_.error("L03", loc(u.file, *s), "a second stop condition (first at " + where(doc_.scenario.stop_loc) + ")");
           continue;
         }
+        doc_.scenario.stop_loc = loc(u.file, *s);
         if (auto c = cond(u.file, s->condition, Scope{})) {
           if (!c->is_boolean()) diags_.error("L08", c->loc, "stop needs a condition, e.g. 'stop when all done'");
           doc_.scenario.stop = std::move(*c);
-          doc_.scenario.stop_loc = loc(u.file, *s);
         }
       }
     }
@@ -1750,24 +1830,61 @@ std::string default_stdlib_dir() {
   return "stdlib";
 }
 
+bool parse_duration(const std::string& text, double& seconds, std::string& error) {
+  LoadResult scratch;
+  LoadOptions options;
+  static const ManifestRegistry builtin = builtin_manifests();
+  Resolver r(scratch, builtin, options);
+  const int file = scratch.sources.add("<command line>", text);
+  ast::Expr e;
+  if (!parse_expression(scratch.sources.file(file).text, e, error)) return false;
+  const Value v = r.constant(file, e);
+  if (scratch.diagnostics.error_count() > 0) {
+    error = scratch.diagnostics.all().front().message;
+    return false;
+  }
+  if (v.kind != Value::Kind::quantity || !(v.bare || v.dim == d::time)) {
+    error = "expected a time, got " + (v.kind == Value::Kind::quantity ? describe(v.dim) : std::string("no number"));
+    return false;
+  }
+  if (!std::isfinite(v.si) || v.si <= 0) {
+    error = "expected a time > 0";
+    return false;
+  }
+  seconds = v.si;
+  return true;
+}
+
 LoadResult load_text(const std::string& path, std::string text, const LoadOptions& options) {
   LoadResult out;
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
   static const ManifestRegistry builtin = builtin_manifests();
   const ManifestRegistry& manifests = options.manifests ? *options.manifests : builtin;
   Resolver r(out, manifests, options);
   r.load_root(path, std::move(text));
   r.resolve();
-  if (options.run_checks) run_checks(out.doc, manifests, out.diagnostics);
+  if (r.failed_imports()) {
+    // Names, units and templates of a missing import are unknown: every later error would be
+    // a consequence. Keep syntax errors and the import errors themselves.
+    Diagnostics kept;
+    for (const auto& d : out.diagnostics.all())
+      if (d.code == "L01" || d.message.rfind("cannot find import", 0) == 0 || d.message.rfind("cannot import", 0) == 0)
+        kept.error(d.code, d.loc, d.message, d.hint);
+    out.diagnostics = std::move(kept);
+    out.sources_complete = false;
+  } else if (options.run_checks) {
+    run_checks(out.doc, manifests, out.diagnostics);
+  }
   out.diagnostics.sort();
   return out;
 }
 
 LoadResult load_file(const std::string& path, const LoadOptions& options) {
-  std::string text;
-  if (!read_text(path, text)) {
+  std::string text, why;
+  if (!read_text(path, text, &why)) {
     LoadResult out;
     out.unreadable = true;
-    out.diagnostics.error("L00", {}, "cannot read file '" + path + "'");
+    out.diagnostics.error("L00", {}, why);
     return out;
   }
   return load_text(path, std::move(text), options);
