@@ -15,6 +15,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include "../common/body_util.hpp"

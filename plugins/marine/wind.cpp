@@ -22,6 +22,7 @@
 #include <numbers>
 
 #include <scn/env/wind.hpp>
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include "../common/body_util.hpp"
