@@ -15,6 +15,7 @@ packages=(
   libspdlog-dev libfmt-dev # compiled logging
   nlohmann-json3-dev       # JSON output
   libhdf5-dev              # large result files
+  libassimp-dev            # hull meshes (STL, OBJ) for the hydrostatic module
 )
 
 missing=()

@@ -1,0 +1,80 @@
+#pragma once
+// Linear (Airy) incident waves over finite or infinite depth: the engine's wave field.
+//
+// Each component i has amplitude a_i (m), circular frequency ω_i (rad/s), wavenumber k_i
+// (rad/m) from the dispersion relation ω² = g k tanh(k h), heading β_i (rad, direction of
+// travel from +x towards +y) and phase φ_i (rad). With θ_i = k_i (x cos β_i + y sin β_i) − ω_i t + φ_i
+// and ζ = z − level (≤ 0 below the still-water level), depth h:
+//   η        = Σ a_i cos θ_i                                           (m)
+//   u_horiz  = Σ a_i ω_i  cosh(k(ζ+h))/sinh(kh) cos θ_i  (along β_i)   (m/s)
+//   w        = Σ a_i ω_i  sinh(k(ζ+h))/sinh(kh) sin θ_i                (m/s)
+//   ∂u/∂t    = Σ a_i ω_i² cosh(k(ζ+h))/sinh(kh) sin θ_i  (along β_i)   (m/s²)
+//   ∂w/∂t    = −Σ a_i ω_i² sinh(k(ζ+h))/sinh(kh) cos θ_i               (m/s²)
+//   p_dyn    = Σ ρ g a_i cosh(k(ζ+h))/cosh(kh) cos θ_i                 (Pa)
+// (deep water: every depth ratio becomes e^{kζ}). Above the still-water level the values at
+// ζ = 0 are used (constant stretching) up to the local surface η; above η velocity,
+// acceleration and dynamic pressure are zero. Below the seabed the values at the seabed.
+//
+// Irregular seas (JONSWAP, Pierson–Moskowitz) are long-crested sums of `components`
+// components over ω ∈ [0.5 ω_p, 5 ω_p] in equal bins Δω; each component's frequency is
+// drawn uniformly inside its bin, so no two are commensurate and the record does not repeat
+// (an equally spaced comb would repeat after 2π/Δω, e.g. 8.5 min for 200 components at
+// Tp = 8 s). Amplitudes a_i = √(2 S(ω_i) Δω), then scaled together so that the discrete
+// spectrum carries exactly m0 = Σ a_i²/2 = Hs²/16. Random numbers come from the field's own
+// std::mt19937_64 seeded with the spec's seed; for i = 0 … N−1 in order, two draws: first the
+// frequency position u_i in the bin, then the phase φ_i = 2π v_i (each draw: the generator's
+// top 53 bits / 2^53, so the same seed gives the same bytes on every platform).
+#include <cstdint>
+#include <vector>
+
+#include "scn/plugin/environment.hpp"
+
+namespace scn::env {
+
+/// k (rad/m) with ω² = g k tanh(k h), ω > 0 (rad/s), h > 0 (m, may be +∞), g (m/s²).
+/// Newton's method from Eckart's approximation, to a relative step of 1e-12.
+double wavenumber(double omega, double depth, double gravity);
+
+/// JONSWAP spectral density S(ω) (m²·s/rad) after DNV-RP-C205 3.5.5:
+///   S(ω) = A_γ (5/16) Hs² ω_p⁴ ω⁻⁵ exp(−5/4 (ω/ω_p)⁻⁴) γ^exp(−(ω−ω_p)²/(2 σ² ω_p²)),
+/// A_γ = 1 − 0.287 ln γ, σ = 0.07 (ω ≤ ω_p) or 0.09, ω_p = 2π/Tp; γ = 1 gives Pierson–Moskowitz.
+double jonswap_density(double omega, double hs, double tp, double gamma);
+
+/// Components of a regular wave of height H (m), period T (s).
+std::vector<plugin::WaveField::Component> regular_components(double height, double period, double heading,
+                                                             double phase, double depth, double gravity);
+
+/// Components of a long-crested JONSWAP sea (gamma = 1: Pierson–Moskowitz), as described above.
+std::vector<plugin::WaveField::Component> jonswap_components(double hs, double tp, double gamma, double heading,
+                                                             std::uint64_t seed, int components, double depth,
+                                                             double gravity);
+
+/// The wave field: a fixed list of Airy components over a sea of given level, depth, density.
+/// Immutable; safe to read from several threads.
+class AiryWaveField final : public plugin::WaveField {
+ public:
+  AiryWaveField(std::vector<Component> components, double level, double depth, double density, double gravity);
+
+  [[nodiscard]] const std::vector<Component>& components() const override { return components_; }
+  [[nodiscard]] double elevation(double x, double y, double t) const override;
+  [[nodiscard]] plugin::Point3 velocity(const plugin::Point3& p, double t) const override;
+  [[nodiscard]] plugin::Point3 acceleration(const plugin::Point3& p, double t) const override;
+  [[nodiscard]] double dynamic_pressure(const plugin::Point3& p, double t) const override;
+  /// Σ |a_i| (m): no elevation exceeds it.
+  [[nodiscard]] double max_elevation() const { return amplitude_sum_; }
+
+ private:
+  struct Depth {  // depth ratios of one component at ζ
+    double ch_sh, sh_sh, ch_ch;
+  };
+  [[nodiscard]] Depth ratios(const Component& c, double zeta) const;
+  // ζ used for kinematics at z, or false when the point is above the local surface.
+  [[nodiscard]] bool kinematic_zeta(const plugin::Point3& p, double t, double& zeta) const;
+
+  std::vector<Component> components_;
+  std::vector<double> cos_b_, sin_b_;
+  double level_, depth_, density_, gravity_;
+  double amplitude_sum_ = 0;
+};
+
+}  // namespace scn::env
