@@ -1,0 +1,5 @@
+# The marine force modules against naval-architecture references (static build, no dlopen).
+scn_add_test(scn_marine_tests SOURCES test_hydrostatic.cpp
+  DEPS scn_plugin scn_marine_static scn_forces_static scn_env scn_solve scn_mbd)
+target_include_directories(scn_marine_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/marine)
+target_compile_options(scn_marine_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
