@@ -10,6 +10,6 @@ scn_add_library(scn_dsl
     src/resolve.cpp
     src/checks.cpp
     src/plan.cpp
-  DEPS scn::plugin_api
+  DEPS scn::plugin_api scn::env_spec
   PRIVATE_DEPS Boost::headers nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(scn_dsl PRIVATE SCN_DEFAULT_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")

@@ -153,8 +153,29 @@ struct StopDecl : Located {
   Expr condition;
 };
 
+// The environment: sea { … } and air { … }. A model is a keyword-argument call,
+// `waves = jonswap(hs = 2 m, tp = 8 s)`; a probe names a horizontal point, `probe P1 at (10 m, 0 m)`.
+struct ModelCall : Located {
+  Ident name;
+  std::vector<Property> args;
+};
+struct ModelSetting : Located {
+  Ident key;
+  ModelCall call;
+};
+struct Probe : Located {
+  Ident name;
+  Expr x;
+  Expr y;
+};
+using EnvItem = x3::variant<Probe, ModelSetting, Property>;
+struct EnvBlock : Located {
+  std::string kind;  // sea | air
+  std::vector<EnvItem> items;
+};
+
 using Statement = x3::variant<Import, NamedValue, TemplateDecl, InstanceDecl, ActionDecl, GuardDecl,
-                              StopDecl, Property, Block>;
+                              StopDecl, EnvBlock, Property, Block>;
 
 struct File {
   std::vector<Statement> statements;
@@ -185,3 +206,7 @@ BOOST_FUSION_ADAPT_STRUCT(scn::dsl::ast::DoClause, kind, target, settings)
 BOOST_FUSION_ADAPT_STRUCT(scn::dsl::ast::ActionDecl, id, title, clauses)
 BOOST_FUSION_ADAPT_STRUCT(scn::dsl::ast::GuardDecl, id, condition, hold, interrupts)
 BOOST_FUSION_ADAPT_STRUCT(scn::dsl::ast::StopDecl, keyword, condition)
+BOOST_FUSION_ADAPT_STRUCT(scn::dsl::ast::ModelCall, name, args)
+BOOST_FUSION_ADAPT_STRUCT(scn::dsl::ast::ModelSetting, key, call)
+BOOST_FUSION_ADAPT_STRUCT(scn::dsl::ast::Probe, name, x, y)
+BOOST_FUSION_ADAPT_STRUCT(scn::dsl::ast::EnvBlock, kind, items)

@@ -137,6 +137,12 @@ SCN_RULE(action_decl, ast::ActionDecl, "action")
 SCN_RULE(when_kw, x3::unused_type, "'when'")
 SCN_RULE(guard_decl, ast::GuardDecl, "guard")
 SCN_RULE(stop_decl, ast::StopDecl, "stop")
+SCN_RULE(model_call, ast::ModelCall, "model, e.g. jonswap(hs = 2 m, tp = 8 s)")
+SCN_RULE(model_setting, ast::ModelSetting, "setting")
+SCN_RULE(probe_decl, ast::Probe, "probe")
+SCN_RULE(env_item, ast::EnvItem, "setting")
+SCN_RULE(env_close, x3::unused_type, "a setting (name = value), a probe or '}'")
+SCN_RULE(env_block, ast::EnvBlock, "sea or air block")
 SCN_RULE(statement, ast::Statement, "statement")
 #undef SCN_RULE
 
@@ -210,8 +216,15 @@ const auto when_kw_def = kw("when");
 const auto guard_decl_def = kw("guard") > ident > when_kw > expr > -(kw("hold") > arith) >
                             -(kw("interrupt") > (ident % ','));
 const auto stop_decl_def = kws("stop") > when_kw > expr;
+// sea { … } and air { … }: settings, models called with keyword arguments, wave probes.
+const auto model_call_def = ident >> '(' >> &((ident >> '=' >> !x3::lit('=')) | ')') > -(property % ',') > ')';
+const auto model_setting_def = ident >> '=' >> model_call;
+const auto probe_decl_def = kw("probe") > ident > kw("at") > '(' > expr > ',' > expr > ')';
+const auto env_item_def = probe_decl | model_setting | property;
+const auto env_close_def = x3::lit('}');
+const auto env_block_def = (kws("sea") | kws("air")) >> '{' > *env_item > env_close;
 const auto statement_def = import_stmt | named_value | template_decl | instance_decl |
-                           action_decl | guard_decl | stop_decl | property | block;
+                           action_decl | guard_decl | stop_decl | env_block | property | block;
 
 BOOST_SPIRIT_DEFINE(ident, name_str, free_name, string_text, string_lit, dotted_text, unit_text, unit_suffix, number, ref, all_done, call,
                     vector, primary, factor, unary_minus, unary_elapsed, unary_not, mul_tail, term,
@@ -220,7 +233,8 @@ BOOST_SPIRIT_DEFINE(ident, name_str, free_name, string_text, string_lit, dotted_
                     import_stmt, named_value, template_decl, template_close, instance_decl,
                     time_atom, trigger_atom, trigger_and_tail, trigger_and, trigger_or_tail,
                     trigger, start_clause, expr_clause, do_clause, clause, action_close,
-                    action_decl, when_kw, guard_decl, stop_decl, statement)
+                    action_decl, when_kw, guard_decl, stop_decl, model_call, model_setting,
+                    probe_decl, env_item, env_close, env_block, statement)
 
 // ---- error reporting and recovery ------------------------------------------------------
 
@@ -240,7 +254,7 @@ bool starts_statement(const char* p, const char* end) {
   static const char* const words[] = {"import", "param",     "unit",  "template", "instance",
                                       "action", "guard",     "stop",  "body",     "joint",
                                       "wire",   "multibody", "force", "integrator", "init",
-                                      "gravity"};
+                                      "gravity", "sea", "air"};
   for (const char* w : words) {
     const std::size_t n = std::char_traits<char>::length(w);
     if (static_cast<std::size_t>(end - p) >= n && std::equal(w, w + n, p) &&

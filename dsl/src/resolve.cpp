@@ -71,7 +71,7 @@ struct Scope {
   std::map<std::string, Value> params;       // template parameters
 };
 
-enum class EntityKind { body, joint, wire, multibody, force };
+enum class EntityKind { body, joint, wire, multibody, force, probe };
 
 struct Entity {
   EntityKind kind;
@@ -123,6 +123,14 @@ class Resolver {
   void force_block(int file, const ast::Block& b, const Scope& scope);
   void integrator_block(int file, const ast::Block& b, const Scope& scope);
   void init_block(int file, const ast::Block& b, const Scope& scope);
+  void env_block(int file, const ast::EnvBlock& b);
+  void wave_model(int file, const ast::ModelSetting& m, env::WaveSpec& out);
+  void wind_model(int file, const ast::ModelSetting& m, env::WindSpec& out);
+  struct Arg;
+  // Reads a model's keyword arguments against its table; reports unknown, missing, wrong
+  // dimension or out-of-range ones. Values land in `out` (SI), in table order.
+  bool model_args(int file, const ast::ModelCall& c, const std::vector<Arg>& table, std::vector<double>& out,
+                  std::vector<std::string>& symbols);
   void instance(int file, const ast::InstanceDecl& inst);
   void action(int file, const ast::ActionDecl& a);
   void guard(int file, const ast::GuardDecl& g);
@@ -534,6 +542,25 @@ std::optional<Expr> Resolver::cond_ref(int file, const ast::Ref& r, const Scope&
     return std::nullopt;
   }
   const Entity& ent = entities_.at(entity);
+  if (ent.kind == EntityKind::probe) {
+    std::vector<std::string> names;
+    for (const auto& o : env::probe_observables()) {
+      names.push_back(o.name);
+      if (o.name == rest) {
+        e.op = Expr::Op::observable;
+        e.target = entity;
+        e.observable = rest;
+        e.dim = o.dimension;
+        return e;
+      }
+    }
+    const std::string near = nearest_name(rest, names);
+    diags_.error("L02", e.loc,
+                 rest.empty() ? "'" + entity + "' is a wave probe: name its observable"
+                              : "unknown observable '" + rest + "' of wave probe '" + entity + "'",
+                 near.empty() ? std::string() : "did you mean '" + entity + "." + near + "'?");
+    return std::nullopt;
+  }
   TargetKind tk = TargetKind::none;
   Dimension coord = d::none;
   switch (ent.kind) {
@@ -843,6 +870,16 @@ bool Resolver::setting(int file, const ast::Property& p, const plugin::SettingSp
       out.vector = {v.items[0], v.items[1], v.items[2]};
       return true;
     case ValueKind::symbol: {
+      // A symbol without choices takes any name or a string; a relative path in a string is
+      // taken from the folder of the file that writes it.
+      if (spec.choices.empty() && (v.kind == Value::Kind::symbol || v.kind == Value::Kind::string)) {
+        out.symbol = v.text;
+        if (v.kind == Value::Kind::string && !v.text.empty() && fs::path(v.text).is_relative()) {
+          const fs::path dir = fs::path(out_.sources.file(file).path).parent_path();
+          if (!dir.empty()) out.symbol = (dir / v.text).lexically_normal().string();
+        }
+        return true;
+      }
       if (v.kind != Value::Kind::symbol ||
           std::find(spec.choices.begin(), spec.choices.end(), v.text) == spec.choices.end()) {
         std::string list;
@@ -1538,6 +1575,253 @@ void Resolver::guard(int file, const ast::GuardDecl& g) {
   doc_.scenario.guards.push_back(std::move(gd));
 }
 
+// ---- the environment ----------------------------------------------------------------------
+
+struct Resolver::Arg {
+  enum class Kind { real, integer, on_off };
+  const char* name;
+  Dimension dim;
+  bool required;
+  double fallback;
+  double min = -HUGE_VAL;  // SI, inclusive
+  bool min_open = false;   // > min rather than >=
+  double max = HUGE_VAL;
+  Kind kind = Kind::real;
+};
+
+bool Resolver::model_args(int file, const ast::ModelCall& c, const std::vector<Arg>& table, std::vector<double>& out,
+                          std::vector<std::string>& symbols) {
+  out.clear();
+  symbols.assign(table.size(), std::string());
+  std::vector<bool> given(table.size(), false);
+  std::vector<std::string> names;
+  for (const Arg& a : table) names.push_back(a.name);
+  for (const Arg& a : table) out.push_back(a.fallback);
+  bool ok = true;
+  const std::string model = c.name.name;
+  for (const ast::Property& p : c.args) {
+    const std::string key = symbol_path(p.key);
+    const auto it = std::find(names.begin(), names.end(), key);
+    if (it == names.end()) {
+      const std::string near = nearest_name(key, names);
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      diags_.error("L02", loc(file, p.key), "unknown argument '" + key + "' of " + model + "(" + list + ")",
+                   near.empty() ? std::string() : "did you mean '" + near + "'?");
+      ok = false;
+      continue;
+    }
+    const std::size_t i = static_cast<std::size_t>(it - names.begin());
+    const Arg& a = table[i];
+    if (given[i]) {
+      diags_.error("L03", loc(file, p.key), "argument '" + key + "' of " + model + " given twice");
+      ok = false;
+      continue;
+    }
+    given[i] = true;
+    const Value v = eval(file, p.value, Scope{});
+    if (v.kind == Value::Kind::invalid) {
+      ok = false;
+      continue;
+    }
+    const std::string what = "'" + key + "' of " + model;
+    if (a.kind == Arg::Kind::on_off) {
+      if (v.kind != Value::Kind::symbol || (v.text != "on" && v.text != "off")) {
+        diags_.error("L08", v.loc, what + " is 'on' or 'off'");
+        ok = false;
+        continue;
+      }
+      out[i] = v.text == "on" ? 1.0 : 0.0;
+      symbols[i] = v.text;
+      continue;
+    }
+    if (!expect_dim(v, a.dim, what)) {
+      ok = false;
+      continue;
+    }
+    const bool below = a.min_open ? !(v.si > a.min) : !(v.si >= a.min);
+    if (below || !(v.si <= a.max) || !std::isfinite(v.si)) {
+      std::string range = std::string(a.min_open ? "(" : "[") + (std::isinf(a.min) ? "-inf" : fmt_num(a.min)) + ", " +
+                          (std::isinf(a.max) ? "inf" : fmt_num(a.max)) + "]";
+      diags_.error("L07", v.loc, what + " = " + fmt_num(v.si) + " is outside " + range + " (SI)");
+      ok = false;
+      continue;
+    }
+    if (a.kind == Arg::Kind::integer && v.si != std::floor(v.si)) {
+      diags_.error("L08", v.loc, what + " must be a whole number, got " + fmt_num(v.si));
+      ok = false;
+      continue;
+    }
+    out[i] = v.si;
+  }
+  for (std::size_t i = 0; i < table.size(); ++i)
+    if (table[i].required && !given[i]) {
+      diags_.error("L04", loc(file, c.name), model + "(...) needs '" + table[i].name + "'");
+      ok = false;
+    }
+  return ok;
+}
+
+void Resolver::wave_model(int file, const ast::ModelSetting& m, env::WaveSpec& w) {
+  using K = env::WaveSpec::Kind;
+  using A = Arg::Kind;
+  const std::string& name = m.call.name.name;
+  std::vector<double> v;
+  std::vector<std::string> sym;
+  if (name == "regular") {
+    const std::vector<Arg> t = {{"height", d::length, true, 0, 0, true},
+                                {"period", d::time, true, 0, 0, true},
+                                {"heading", d::angle, false, 0},
+                                {"phase", d::angle, false, 0}};
+    if (!model_args(file, m.call, t, v, sym)) return;
+    w.kind = K::regular;
+    w.height = v[0], w.period = v[1], w.heading = v[2], w.phase = v[3];
+  } else if (name == "jonswap" || name == "pierson_moskowitz") {
+    const bool js = name == "jonswap";
+    std::vector<Arg> t = {{"hs", d::length, true, 0, 0, true},
+                          {"tp", d::time, true, 0, 0, true},
+                          {"heading", d::angle, false, 0},
+                          {"seed", d::none, false, 1, 0, false, 1.8e19, A::integer},
+                          {"components", d::none, false, 200, 1, false, 100000, A::integer}};
+    if (js) t.push_back({"gamma", d::none, false, 3.3, 1, false, 7});
+    if (!model_args(file, m.call, t, v, sym)) return;
+    w.kind = js ? K::jonswap : K::pierson_moskowitz;
+    w.height = v[0], w.period = v[1], w.heading = v[2];
+    w.seed = static_cast<std::uint64_t>(v[3]);
+    w.components = static_cast<int>(v[4]);
+    w.gamma = js ? v[5] : 1.0;
+  } else {
+    const std::vector<std::string> models = {"regular", "jonswap", "pierson_moskowitz"};
+    const std::string near = nearest_name(name, models);
+    diags_.error("L02", loc(file, m.call.name), "unknown wave model '" + name + "' (regular, jonswap, pierson_moskowitz)",
+                 near.empty() ? std::string() : "did you mean '" + near + "'?");
+  }
+}
+
+void Resolver::wind_model(int file, const ast::ModelSetting& m, env::WindSpec& w) {
+  using P = env::WindSpec::Profile;
+  using A = Arg::Kind;
+  const std::string& name = m.call.name.name;
+  std::vector<double> v;
+  std::vector<std::string> sym;
+  if (name == "npd") {
+    const std::vector<Arg> t = {{"speed", d::velocity, true, 0, 0, false},
+                                {"heading", d::angle, false, 0},
+                                {"averaging_time", d::time, false, 3600, 0, true, 3600},
+                                {"gust", d::none, false, 0, 0, false, 1, A::on_off},
+                                {"seed", d::none, false, 1, 0, false, 1.8e19, A::integer},
+                                {"components", d::none, false, 200, 1, false, 100000, A::integer}};
+    if (!model_args(file, m.call, t, v, sym)) return;
+    w.profile = P::npd;
+    w.speed = v[0], w.heading = v[1], w.averaging_time = v[2], w.gust = v[3] != 0.0;
+    w.seed = static_cast<std::uint64_t>(v[4]);
+    w.components = static_cast<int>(v[5]);
+  } else if (name == "power_law") {
+    const std::vector<Arg> t = {{"speed", d::velocity, true, 0, 0, false},
+                                {"exponent", d::none, false, 0.11, 0, false, 1},
+                                {"heading", d::angle, false, 0}};
+    if (!model_args(file, m.call, t, v, sym)) return;
+    w.profile = P::power_law;
+    w.speed = v[0], w.exponent = v[1], w.heading = v[2];
+  } else {
+    const std::vector<std::string> models = {"npd", "power_law"};
+    const std::string near = nearest_name(name, models);
+    diags_.error("L02", loc(file, m.call.name), "unknown wind model '" + name + "' (npd, power_law)",
+                 near.empty() ? std::string() : "did you mean '" + near + "'?");
+  }
+}
+
+void Resolver::env_block(int file, const ast::EnvBlock& b) {
+  const bool sea = b.kind == "sea";
+  SourceLoc& first = sea ? doc_.sea_loc : doc_.air_loc;
+  if (first.valid()) {
+    diags_.error("L03", loc(file, b), "duplicate '" + b.kind + "' block (first at " + where(first) + ")",
+                 "write every setting of the " + b.kind + " in one block");
+    return;
+  }
+  first = loc(file, b);
+  if (sea) doc_.sea.present = true;
+  const std::vector<std::string> keys = sea ? std::vector<std::string>{"depth", "density", "level", "waves"}
+                                            : std::vector<std::string>{"density", "wind"};
+  const std::string model_key = sea ? "waves" : "wind";
+  std::set<std::string> given;
+  for (const ast::EnvItem& item : b.items) {
+    if (const auto* pr = boost::get<ast::Probe>(&item)) {
+      if (!sea) {
+        diags_.error("L01", loc(file, *pr), "a probe belongs in the 'sea' block");
+        continue;
+      }
+      const Value x = eval(file, pr->x, Scope{}), y = eval(file, pr->y, Scope{});
+      if (x.kind == Value::Kind::invalid || y.kind == Value::Kind::invalid) continue;
+      if (!expect_dim(x, d::length, "probe x") || !expect_dim(y, d::length, "probe y")) continue;
+      if (!declare(pr->name.name, EntityKind::probe, loc(file, pr->name))) continue;
+      doc_.sea.probes.push_back({pr->name.name, x.si, y.si});
+      continue;
+    }
+    const ast::Located* key_at = nullptr;
+    std::string key;
+    if (const auto* ms = boost::get<ast::ModelSetting>(&item)) {
+      key = ms->key.name;
+      key_at = &ms->key;
+    } else {
+      const auto& p = boost::get<ast::Property>(item);
+      key = symbol_path(p.key);
+      key_at = &p.key;
+    }
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      const std::string near = nearest_name(key, keys);
+      std::string list;
+      for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
+      diags_.error("L02", loc(file, *key_at), "unknown setting '" + key + "' of the " + b.kind + " (" + list +
+                                                  (sea ? ", probe" : "") + ")",
+                   near.empty() ? std::string() : "did you mean '" + near + "'?");
+      continue;
+    }
+    if (!given.insert(key).second) {
+      diags_.error("L03", loc(file, *key_at), "'" + key + "' is set twice in the " + b.kind);
+      continue;
+    }
+    if (const auto* ms = boost::get<ast::ModelSetting>(&item)) {
+      if (key != model_key) {
+        diags_.error("L08", loc(file, ms->call), "'" + key + "' needs a quantity, not a model call");
+        continue;
+      }
+      if (sea) wave_model(file, *ms, doc_.sea.waves);
+      else wind_model(file, *ms, doc_.air.wind);
+      continue;
+    }
+    const auto& p = boost::get<ast::Property>(item);
+    if (key == model_key) {
+      diags_.error("L08", loc(file, p.value),
+                   sea ? "'waves' needs a wave model: regular(height = …, period = …), jonswap(hs = …, tp = …) or "
+                         "pierson_moskowitz(hs = …, tp = …)"
+                       : "'wind' needs a wind model: npd(speed = …) or power_law(speed = …)",
+                   "arguments are written as name = value");
+      continue;
+    }
+    const Value v = eval(file, p.value, Scope{});
+    if (v.kind == Value::Kind::invalid) continue;
+    if (key == "density") {
+      if (!expect_dim(v, d::density, b.kind + " density")) continue;
+      if (!(v.si > 0) && !(v.si == 0 && !sea)) {
+        diags_.error("L07", v.loc, "the " + b.kind + "'s density must be > 0, got " + fmt_num(v.si) + " kg/m^3");
+        continue;
+      }
+      (sea ? doc_.sea.density : doc_.air.density) = v.si;
+    } else if (key == "depth") {
+      if (!expect_dim(v, d::length, "depth")) continue;
+      if (!(v.si > 0)) {
+        diags_.error("L07", v.loc, "the water depth must be > 0, got " + fmt_num(v.si) + " m",
+                     "leave 'depth' out for deep water");
+        continue;
+      }
+      doc_.sea.depth = v.si;
+    } else if (key == "level") {
+      if (expect_dim(v, d::length, "level")) doc_.sea.level = v.si;
+    }
+  }
+}
+
 // ---- the passes ---------------------------------------------------------------------------
 
 void Resolver::resolve() {
@@ -1573,6 +1857,8 @@ void Resolver::resolve() {
         }
       } else if (const auto* inst = boost::get<ast::InstanceDecl>(&st)) {
         instance(u.file, *inst);
+      } else if (const auto* e = boost::get<ast::EnvBlock>(&st)) {
+        env_block(u.file, *e);
       }
     }
   // References inside the model, now that every name is known.

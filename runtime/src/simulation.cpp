@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "scn/env/spec.hpp"
 #include "scn/mbd/forces.hpp"
 #include "scn/solve/integrator.hpp"
 #include "scn/solve/system.hpp"
@@ -396,7 +397,13 @@ plugin::Target WorldHost::resolve_target(const std::string& name, plugin::Target
 }
 
 void WorldHost::build_forces(const Factories& f) {
-  environment_.gravity = std::hypot(doc_.model.gravity[0], doc_.model.gravity[1], doc_.model.gravity[2]);
+  // The sea and air of the scenario (wave and wind fields), with the model's gravity.
+  try {
+    environment_ = env::build_environment(doc_.sea, doc_.air,
+                                          std::hypot(doc_.model.gravity[0], doc_.model.gravity[1], doc_.model.gravity[2]));
+  } catch (const std::invalid_argument& e) {
+    throw CompileError(where(doc_.sea_loc.valid() ? doc_.sea_loc : doc_.air_loc) + e.what());
+  }
   bool has_gravity = false;
   for (const dsl::ForceModule& fm : doc_.model.forces) {
     // A module acts on the named entity (resolve_target reports an unknown name), or globally.
@@ -546,6 +553,11 @@ void WorldHost::build_plan(const Factories& f) {
 
 std::function<double()> WorldHost::observable(const std::string& target, const std::string& name,
                                               const dsl::SourceLoc& loc) {
+  for (const env::WaveProbe& p : doc_.sea.probes)
+    if (p.name == target && name == "elevation") {
+      const plugin::Sea& sea = environment_.sea;
+      return [&sea, p, this] { return sea.waves ? sea.waves->elevation(p.x, p.y, t_) : 0.0; };
+    }
   auto it = entities_.find(target);
   if (it == entities_.end()) throw CompileError(where(loc) + "unknown target '" + target + "'");
   const Entity e = it->second;
@@ -933,6 +945,10 @@ void WorldHost::record(scenario::Time t) {
   for (const auto& [name, w] : wire_list_) {
     for (const char* c : {".length", ".span", ".tension", ".slack"}) col(name + c);
     v.insert(v.end(), {w->unstretched_length(t), w->length(), w->total_tension(), w->slack() ? 1.0 : 0.0});
+  }
+  for (const env::WaveProbe& p : doc_.sea.probes) {
+    col(p.name + ".elevation");
+    v.push_back(environment_.sea.waves ? environment_.sea.waves->elevation(p.x, p.y, t) : 0.0);
   }
   for (std::size_t i = 0; i < actions_.size(); ++i) {
     col(actions_[i].ir->id + ".state");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scn/dsl/diagnostics.hpp"
+#include "scn/env/spec.hpp"
 #include "scn/plugin/dimension.hpp"
 #include "scn/plugin/manifest.hpp"
 
@@ -240,6 +241,10 @@ struct Document {
   Model model;
   Scenario scenario;
   std::vector<Parameter> parameters;
+  // The environment (`sea { … }`, `air { … }`), SI; no sea block: sea.present is false.
+  env::SeaSpec sea;
+  env::AirSpec air;
+  SourceLoc sea_loc, air_loc;
 };
 
 }  // namespace scn::dsl
