@@ -139,6 +139,7 @@ SCN_RULE(guard_decl, ast::GuardDecl, "guard")
 SCN_RULE(stop_decl, ast::StopDecl, "stop")
 SCN_RULE(model_call, ast::ModelCall, "model, e.g. jonswap(hs = 2 m, tp = 8 s)")
 SCN_RULE(model_setting, ast::ModelSetting, "setting")
+SCN_RULE(probe_at, x3::unused_type, "'at'")
 SCN_RULE(probe_decl, ast::Probe, "probe")
 SCN_RULE(env_item, ast::EnvItem, "setting")
 SCN_RULE(env_close, x3::unused_type, "a setting (name = value), a probe or '}'")
@@ -219,7 +220,8 @@ const auto stop_decl_def = kws("stop") > when_kw > expr;
 // sea { … } and air { … }: settings, models called with keyword arguments, wave probes.
 const auto model_call_def = ident >> '(' >> &((ident >> '=' >> !x3::lit('=')) | ')') > -(property % ',') > ')';
 const auto model_setting_def = ident >> '=' >> model_call;
-const auto probe_decl_def = kw("probe") > ident > kw("at") > '(' > expr > ',' > expr > ')';
+const auto probe_at_def = kw("at");
+const auto probe_decl_def = kw("probe") > ident > probe_at > '(' > expr > ',' > expr > ')';
 const auto env_item_def = probe_decl | model_setting | property;
 const auto env_close_def = x3::lit('}');
 const auto env_block_def = (kws("sea") | kws("air")) >> '{' > *env_item > env_close;
@@ -234,7 +236,7 @@ BOOST_SPIRIT_DEFINE(ident, name_str, free_name, string_text, string_lit, dotted_
                     time_atom, trigger_atom, trigger_and_tail, trigger_and, trigger_or_tail,
                     trigger, start_clause, expr_clause, do_clause, clause, action_close,
                     action_decl, when_kw, guard_decl, stop_decl, model_call, model_setting,
-                    probe_decl, env_item, env_close, env_block, statement)
+                    probe_at, probe_decl, env_item, env_close, env_block, statement)
 
 // ---- error reporting and recovery ------------------------------------------------------
 

@@ -7,8 +7,11 @@
 // +x towards +y, giving the direction a wave travels / the wind blows towards.
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "scn/plugin/environment.hpp"
+#include "scn/plugin/manifest.hpp"
 
 namespace scn::env {
 
@@ -24,12 +27,27 @@ struct WaveSpec {
   int components = 200;    ///< spectra: number of frequency components
 };
 
+/// A named horizontal point where the run observes the incident waves (`probe P1 at (x, y)`).
+struct WaveProbe {
+  std::string name;
+  double x = 0, y = 0;  ///< world (m)
+};
+
+/// What a probe reports: the one declaration the language and the runtime read.
+///   elevation  η(x, y, t), the incident free surface above the still-water level (m)
+inline const std::vector<plugin::ObservableSpec>& probe_observables() {
+  static const std::vector<plugin::ObservableSpec> list = {
+      {"elevation", plugin::dim::length, false, "incident wave elevation above the still-water level"}};
+  return list;
+}
+
 struct SeaSpec {
   bool present = false;
   double level = 0.0;       ///< still-water level z (m)
   double density = 1025.0;  ///< kg/m³
   double depth = std::numeric_limits<double>::infinity();  ///< m
   WaveSpec waves;
+  std::vector<WaveProbe> probes;
 };
 
 struct WindSpec {
