@@ -19,6 +19,7 @@ packages=(
   nodejs                   # scn report: bundles the page's script (npm packages below)
   chromium                 # tests/report: the report opened in a headless browser
   clang                    # libFuzzer target (scripts/fuzz.sh)
+  libassimp-dev            # hull meshes (STL, OBJ) for the hydrostatic module
 )
 
 missing=()

@@ -4,10 +4,14 @@ set(scn_marine_sources
   register.cpp
   catenary.cpp
   mooring.cpp
-  wind.cpp)
+  wind.cpp
+  hydrostatic.cpp
+  hull.cpp)
+# Hull meshes (STL, OBJ) for the hydrostatic module through Assimp.
+find_package(assimp REQUIRED)
 scn_add_plugin(scn_marine STATIC
   SOURCES ${scn_marine_sources}
-  DEPS scn_env
+  DEPS scn_env assimp::assimp
   OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/plugins)
 foreach(t scn_marine scn_marine_static)
   # GCC 12 reports false maybe-uninitialized inside Eigen's AVX-512 kernels at -O3 -march=native.

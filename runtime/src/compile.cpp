@@ -43,6 +43,9 @@ class Compiler {
     initial_state();
     scenario();
     spec_.gravity = vec(doc_.model.gravity);
+    spec_.sea = doc_.sea;
+    spec_.air = doc_.air;
+    spec_.environment_origin = where(doc_.sea_loc.valid() ? doc_.sea_loc : doc_.air_loc);
     return std::move(spec_);
   }
 
@@ -260,6 +263,16 @@ std::int32_t Compiler::observable(const Expr& e) {
   o.name = e.observable;
   o.origin = where(e.loc);
   o.unit = e.dim.str();
+  for (const env::WaveProbe& p : doc_.sea.probes) {
+    if (p.name != e.target) continue;  // a wave probe of the sea block: its elevation
+    o.provider = ObservableSpec::Provider::probe;
+    o.probe_x = p.x;
+    o.probe_y = p.y;
+    const auto id = static_cast<std::int32_t>(spec_.observables.size());
+    spec_.observables.push_back(std::move(o));
+    observable_index_[key] = id;
+    return id;
+  }
   if (doc_.model.joint(e.target) != nullptr) o.target_kind = plugin::TargetKind::joint;
   else if (doc_.model.wire(e.target) != nullptr) o.target_kind = plugin::TargetKind::wire;
   else o.target_kind = plugin::TargetKind::body;

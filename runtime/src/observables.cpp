@@ -35,6 +35,12 @@ std::function<double()> bind_intrinsic(plugin::Quantity q, const plugin::Target&
 }
 
 std::function<double()> bind_observable(const ObservableSpec& o, const Plant& plant, const ActorSource& actors) {
+  if (o.provider == ObservableSpec::Provider::probe) {  // η(x, y, t) of the incident waves
+    const plugin::Sea& sea = plant.environment.sea;
+    const mbd::World& w = plant.world;
+    const double x = o.probe_x, y = o.probe_y;
+    return [&sea, &w, x, y] { return sea.waves ? sea.waves->elevation(x, y, w.time()) : 0.0; };
+  }
   const plugin::Target t = plant.target(o.target, o.target_kind, o.origin);
   switch (o.provider) {
     case ObservableSpec::Provider::intrinsic: return bind_intrinsic(o.quantity, t, plant.world);
@@ -59,6 +65,7 @@ std::function<double()> bind_observable(const ObservableSpec& o, const Plant& pl
         return sum;
       };
     }
+    case ObservableSpec::Provider::probe: break;  // above
     case ObservableSpec::Provider::actor: {
       const std::string target = o.target, kind = o.actor_kind, name = o.name;
       const std::string where = o.origin + "'" + o.target + "." + o.name + "'";

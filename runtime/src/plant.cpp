@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include "scn/env/spec.hpp"
 #include "scn/runtime/compile.hpp"
 
 namespace scn::runtime {
@@ -123,7 +124,11 @@ void Plant::build_wires(const RunSpec& spec) {
 }
 
 void Plant::build_modules(const RunSpec& spec, const Factories& factories) {
-  environment.gravity = spec.gravity.norm();
+  try {  // the sea and air of the scenario (wave and wind fields), with the model's gravity
+    environment = env::build_environment(spec.sea, spec.air, spec.gravity.norm());
+  } catch (const std::exception& e) {
+    throw CompileError(spec.environment_origin + e.what());
+  }
   bool has_gravity = false;
   for (const ModuleSpec& m : spec.modules) {
     const plugin::Target t = target(m.target, m.target_kind, m.origin);

@@ -72,6 +72,12 @@ std::vector<Channel> channels(Host& host, const std::function<double(std::size_t
     const plugin::Target& t = p.entities.at(name);
     for (Q q : {Q::wire_length, Q::wire_span, Q::wire_tension, Q::wire_slack}) add(t, q, plugin::dim::none);
   }
+  for (const env::WaveProbe& probe : host.spec().sea.probes) {  // the incident waves at each probe
+    const plugin::Sea& sea = p.environment.sea;
+    const double x = probe.x, y = probe.y;
+    out.push_back({{probe.name + ".elevation", "m", false},
+                   [&sea, &w, x, y] { return sea.waves ? sea.waves->elevation(x, y, w.time()) : 0.0; }});
+  }
   for (std::size_t i = 0; i < host.spec().actions.size(); ++i)
     out.push_back({{host.spec().actions[i].id + ".state", "phase", true}, [phase, i] { return phase(i); }});
   return out;

@@ -73,13 +73,14 @@ struct ModuleSpec {
 
 /// An observable a condition names, and who provides it.
 struct ObservableSpec {
-  enum class Provider { intrinsic, module, actor };
+  enum class Provider { intrinsic, module, actor, probe };
   std::string target, name;            ///< `target.name` as written
   plugin::TargetKind target_kind = plugin::TargetKind::none;
   Provider provider = Provider::intrinsic;
   plugin::Quantity quantity{};         ///< intrinsic
   std::vector<std::string> modules;    ///< module instances on the target that report it (summed)
   std::string actor_kind;              ///< actor: the kind whose running behaviour reports it
+  double probe_x = 0, probe_y = 0;     ///< probe: the wave probe's point (world, m)
   std::string unit;                    ///< SI unit text for results ("N", "rad", …)
   Origin origin;
 };
@@ -137,6 +138,7 @@ struct RunSpec {
   mbd::Vec3 gravity{0.0, 0.0, -9.80665};
   env::SeaSpec sea;
   env::AirSpec air;
+  Origin environment_origin;  ///< of the `sea`/`air` blocks
   IntegratorSpec integrator;
   std::vector<JointInit> joint_init;
   std::vector<BodyInit> body_init;
