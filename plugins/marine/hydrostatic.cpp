@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include "../common/body_util.hpp"
