@@ -3,7 +3,7 @@
 # scripts/setup.sh with `npm ci`); the bundle, the style and the template go to
 # <build>/cli/report/assets, whose path is compiled in, and are installed to share/scn/report.
 scn_add_library(scn_report SOURCES src/results.cpp src/page.cpp src/vtk.cpp src/model_json.cpp
-  DEPS scn::scn_dsl nlohmann_json::nlohmann_json)
+  DEPS scn::scn_dsl scn::scn_io nlohmann_json::nlohmann_json)
 
 set(SCN_REPORT_ASSETS_DIR ${CMAKE_CURRENT_BINARY_DIR}/assets)
 target_compile_definitions(scn_report PRIVATE SCN_REPORT_BUILD_ASSETS="${SCN_REPORT_ASSETS_DIR}")

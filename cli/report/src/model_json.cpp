@@ -6,6 +6,8 @@
 
 #include <stdexcept>
 
+#include "scn/io/files.hpp"
+
 namespace scn::runtime {
 
 namespace {
@@ -136,7 +138,7 @@ std::string model_json(const ModelDescription& model) {
 
 void write_model_json(const std::string& dir, const ModelDescription& model) {
   std::filesystem::create_directories(dir);
-  write_file_atomically((std::filesystem::path(dir) / "model.json").string(), model_json(model));
+  io::write_atomically((std::filesystem::path(dir) / "model.json").string(), model_json(model));
 }
 
 }  // namespace scn::runtime
