@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) { g_stop.store(true); }
+extern "C" void on_sweep_stop_signal(int) { g_stop.store(true); }
 
 std::string self_exe() {
   std::error_code ec;
@@ -286,7 +286,7 @@ int sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   };
 
   struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
+  sa.sa_handler = on_sweep_stop_signal;
   sigemptyset(&sa.sa_mask);
   struct sigaction old_int {}, old_term {};
   sigaction(SIGINT, &sa, &old_int);
