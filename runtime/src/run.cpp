@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host.hpp"
+#include "scn/runtime/interrupt.hpp"
 #include "scn/io/files.hpp"
 #include "scn/io/timeseries.hpp"
 #include "scn/runtime/simulation.hpp"
@@ -238,7 +239,7 @@ RunResult Simulation::run(const RunOptions& o) {
     res.end_reason = end == scenario::Runner::End::kUntil ? "end time reached (--until)" : scenario::Runner::to_string(end);
   } catch (const Interrupted&) {
     const int sig = o.interrupt != nullptr ? o.interrupt->load() : 2;
-    res.end_reason = std::string("interrupted (") + (sig == 15 ? "SIGTERM" : sig == 1 ? "SIGHUP" : "SIGINT") + ")";
+    res.end_reason = interrupt_reason(sig);
   } catch (const std::exception& e) {
     res.ok = false;
     res.error = e.what();

@@ -54,7 +54,7 @@ TEST(PluginHost, LoadsTheShippedPluginsFromTheBuildTree) {
   Registry r;
   const auto report = plugin::load_plugins(r, {plugin_dir()});
   EXPECT_TRUE(report.ok()) << (report.errors.empty() ? "" : report.errors[0]);
-  ASSERT_EQ(report.loaded.size(), 2u);
+  ASSERT_EQ(report.loaded.size(), 3u);  // actors, forces, marine
   for (const char* k : {"joint", "wire", "body", "normal"}) {
     ASSERT_NE(r.actor(k), nullptr) << k;
     EXPECT_EQ(r.actor_origin(k), shipped("scn_actors").string());
@@ -67,10 +67,11 @@ TEST(PluginHost, LoadsTheShippedPluginsFromTheBuildTree) {
 
 TEST(PluginHost, ListsWithoutLoading) {
   const auto found = plugin::discover({plugin_dir(), broken("no_entry").parent_path()});
-  ASSERT_EQ(found.size(), 3u);
+  ASSERT_EQ(found.size(), 4u);  // actors, forces, marine, then the broken folder's library
   EXPECT_TRUE(found[0].is_plugin);
   EXPECT_TRUE(found[1].is_plugin);
-  EXPECT_FALSE(found[2].is_plugin);
+  EXPECT_TRUE(found[2].is_plugin);
+  EXPECT_FALSE(found[3].is_plugin);
   EXPECT_FALSE(is_loaded(broken("no_entry")));
   EXPECT_FALSE(is_loaded(shipped("scn_actors")));
 }

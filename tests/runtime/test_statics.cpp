@@ -170,7 +170,7 @@ init { Block.position = [0, 0, 10] m }
     FAIL() << "statics balanced a block no wire can reach";
   } catch (const runtime::StaticsError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("body Block: the wires W1, Lashing cannot reach it (too short by"), std::string::npos) << m;
+    EXPECT_NE(m.find("the wires W1, Lashing cannot reach them (too short by"), std::string::npos) << m;
     EXPECT_NE(m.find("the dynamics were not started"), std::string::npos) << m;
     EXPECT_FALSE(e.report().result.converged);
   }

@@ -199,7 +199,10 @@ TEST(SweepCli, BadValuesNameTheParamAndDimension) {
 
 TEST(SweepCli, FailingCaseIsRecordedAndTheSweepGoesOn) {
   const std::string dir = unique_dir();
-  write(dir + "/hoist.scn", test::hoist_scenario());
+  // The statics off: the case must fail in the dynamics (NaN), not before them.
+  std::string text = test::hoist_scenario();
+  text.replace(text.find("init {"), 6, "init {\n  statics = off");
+  write(dir + "/hoist.scn", text);
   // 0.001 kg on a 500 MN wire: far too stiff for a 10 ms step, the state becomes NaN.
   const Result r = scn(dir, "sweep " + dir + "/hoist.scn -o " + dir + "/sw -q -j 1 --list 'mass=0.001 kg,50 t'");
   EXPECT_EQ(r.code, 1) << r.out;
