@@ -9,7 +9,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <regex>
 #include <sstream>
 
 #include "scn/dsl/frontend.hpp"
@@ -359,7 +358,8 @@ TEST(RunSpec, EveryIntrinsicObservableReadsThePhysicalValue) {
     cond.precision(12);
     cond << e.observable << " > " << e.value - e.tolerance << " " << e.unit << " and " << e.observable << " < "
          << e.value + e.tolerance << " " << e.unit;
-    const std::string text = std::regex_replace(std::string(kRig), std::regex("WATCH"), cond.str());
+    std::string text = kRig;
+    text.replace(text.find("WATCH"), 5, cond.str());
     std::string name = e.observable;
     std::replace(name.begin(), name.end(), '.', '_');
     const RunOut r = run_text("obs_" + name, text);
