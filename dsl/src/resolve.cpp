@@ -2017,7 +2017,7 @@ void Resolver::resolve() {
         check_body(b, at.valid() ? at : w.loc, "end of wire '" + w.name + "'");
         continue;
       }
-      if (std::none_of(body->points.begin(), body->points.end(), [&](const Point& q) { return q.name == p; })) {
+      if (std::none_of(body->points.begin(), body->points.end(), [&, name = p](const Point& q) { return q.name == name; })) {
         std::vector<std::string> pts;
         for (const auto& q : body->points) pts.push_back(q.name);
         const std::string near = nearest_name(p, pts);
