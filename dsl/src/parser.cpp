@@ -77,8 +77,11 @@ struct Locate {
 };
 
 // ---- lexical ---------------------------------------------------------------------------
-const auto skipper = x3::space | (x3::lit('#') >> *(x3::char_ - x3::eol));
-const auto idchar = x3::alnum | x3::char_('_');
+// Character sets are written out: Spirit's `standard` classes (space, alnum, …) assert on a
+// byte >= 0x80, which a UTF-8 title or a stray byte puts in front of them.
+const auto blank = x3::char_(" \t\r\n\f\v");
+const auto skipper = blank | (x3::lit('#') >> *(x3::char_ - x3::eol));
+const auto idchar = x3::char_("a-zA-Z0-9_");
 
 struct Keywords : x3::symbols<> {
   Keywords() {
@@ -95,10 +98,10 @@ auto kws(const char* k) { return x3::lexeme[x3::string(k) >> !idchar]; }
 
 const auto name_chars = x3::lexeme[x3::char_("a-zA-Z_") >> *x3::char_("a-zA-Z0-9_")];
 // A number never starts with a letter: double_ alone would accept `inf` and `nan`.
-const auto number_value = x3::lexeme[&(x3::digit | (x3::lit('.') >> x3::digit)) >> x3::double_];
+const auto number_value = x3::lexeme[&(x3::char_("0-9") | (x3::lit('.') >> x3::char_("0-9"))) >> x3::double_];
 
 const auto usym = +x3::char_("a-zA-Z_");
-const auto uexp = x3::lit('^') >> -x3::lit('-') >> +x3::digit;
+const auto uexp = x3::lit('^') >> -x3::lit('-') >> +x3::char_("0-9");
 const auto usep = x3::lit('/') | x3::lit('.') | x3::lit("\xC2\xB7");  // / . ·
 // A unit directly follows its number on the same line; `x = 1e-6 atol = 1` must not read
 // `atol` as a unit, hence the look-ahead for `=` (but `==` is a comparison).
@@ -186,7 +189,7 @@ SCN_RULE(statement, ast::Statement, "statement")
 
 const auto name_str_def = name_chars;
 const auto free_name_def = x3::lexeme[!keyword >> name_chars];
-const auto ident_def = x3::raw[x3::lexeme[!keyword >> (x3::alpha | '_') >> *idchar]][set_name];
+const auto ident_def = x3::raw[x3::lexeme[!keyword >> x3::char_("a-zA-Z_") >> *idchar]][set_name];
 const auto string_text_def = x3::lexeme['"' >> *(x3::char_ - '"' - x3::eol) > '"'];
 const auto string_lit_def = string_text[set_text];
 const auto dotted_text_def = x3::raw[x3::lexeme[name_chars >> *('.' >> name_chars)]];
@@ -199,7 +202,7 @@ const auto unit_suffix_def =
 const auto number_def = number_value >> unit_suffix;
 const auto ref_def = free_name >> *('.' >> name_str);
 const auto all_done_def =
-    x3::raw[x3::lexeme[x3::lit("all") >> +x3::space >> x3::lit("done") >> !idchar]][set_all_done];
+    x3::raw[x3::lexeme[x3::lit("all") >> +blank >> x3::lit("done") >> !idchar]][set_all_done];
 const auto call_def = free_name >> '(' >> nest[-(expr % ',')] > ')';
 const auto vector_def = '[' > nest[expr % ','] > ']' > unit_suffix;
 const auto primary_def =

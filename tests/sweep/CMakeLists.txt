@@ -7,6 +7,8 @@ if(TARGET scn)
 endif()
 find_package(MPI COMPONENTS C QUIET)
 find_program(SCN_MPIRUN NAMES mpirun mpiexec)
-if(MPI_C_FOUND AND SCN_MPIRUN)
+# OpenMPI's ranks do not run under the sanitizers here (they die on a signal at start-up): the
+# MPI case is tested in the optimised build.
+if(MPI_C_FOUND AND SCN_MPIRUN AND NOT SCN_SANITIZE)
   target_compile_definitions(test_sweep PRIVATE SCN_MPIRUN="${SCN_MPIRUN}")
 endif()
