@@ -19,6 +19,7 @@
 
 #include "hull.hpp"
 #include "hydrostatic.hpp"
+#include "scn_test/scratch.hpp"
 
 SCN_PLUGIN_DECLARE_STATIC(scn_forces);
 SCN_PLUGIN_DECLARE_STATIC(scn_marine);
@@ -147,8 +148,7 @@ TEST(Hull, SphericalCapBuoyancyFromAMeshFile) {
   // depth d its volume is the cap's π d² (3R − d)/3 up to the tessellation error.
   const double R = 5.0;
   const int nu = 51, nv = 50;  // 2·nu·(nv−1) triangles = 5 000 with caps as fans
-  const auto dir = std::filesystem::temp_directory_path() / "scn_marine_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = scn::test::scratch("marine_hull");
   const auto obj = dir / "sphere.obj";
   {
     std::ofstream f(obj);
@@ -181,8 +181,7 @@ TEST(Hull, SphericalCapBuoyancyFromAMeshFile) {
 }
 
 TEST(Hull, StlBoxEqualsTheBuiltInBoxAndOpenMeshesAreRefused) {
-  const auto dir = std::filesystem::temp_directory_path() / "scn_marine_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = scn::test::scratch("marine_hull");
   const Hull box = box_hull({4, 2, 1}, {0, 0, 0});
   auto write_stl = [&](const std::filesystem::path& p, std::size_t n_tris) {
     std::ofstream f(p);

@@ -14,7 +14,7 @@ set(broken_libs scn_test_no_entry scn_test_wrong_abi scn_test_duplicate scn_test
 
 scn_add_test(scn_plugin_tests
   SOURCES test_registry.cpp test_physics.cpp test_manifests.cpp
-  DEPS scn_plugin scn_actors_static scn_forces_static scn_solve scn_mbd scn_dsl GTest::gmock ${CMAKE_DL_LIBS})
+  DEPS scn_test_scratch scn_plugin scn_actors_static scn_forces_static scn_solve scn_mbd scn_dsl GTest::gmock ${CMAKE_DL_LIBS})
 target_compile_options(scn_plugin_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)
 target_compile_definitions(scn_plugin_tests PRIVATE
   SCN_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugins"

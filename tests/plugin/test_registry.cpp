@@ -10,6 +10,7 @@
 #include <scn/plugin/host.hpp>
 
 #include "test_support.hpp"
+#include "scn_test/scratch.hpp"
 
 SCN_PLUGIN_DECLARE_STATIC(scn_actors);
 SCN_PLUGIN_DECLARE_STATIC(scn_forces);
@@ -89,7 +90,7 @@ TEST(PluginHost, SearchPathOrder) {
 }
 
 TEST(PluginHost, EarlierFolderShadowsTheSameFileLater) {
-  const fs::path copy = fs::temp_directory_path() / "scn_plugin_shadow";
+  const fs::path copy = scn::test::scratch("plugin_shadow");
   fs::create_directories(copy);
   fs::copy_file(shipped("scn_actors"), copy / shipped("scn_actors").filename(), fs::copy_options::overwrite_existing);
   Registry r;
@@ -130,7 +131,7 @@ TEST(PluginErrors, UnknownKindNamesTheSearchPath) {
 }
 
 TEST(PluginErrors, NotASharedLibrary) {
-  const fs::path fake = fs::temp_directory_path() / "scn_fake_plugin.so";
+  const fs::path fake = scn::test::scratch("fake_plugin") / "scn_fake_plugin.so";
   std::ofstream(fake) << "not a library\n";
   Registry r;
   EXPECT_THAT(load_error(r, fake), HasSubstr("is not a shared library"));
@@ -311,7 +312,7 @@ TEST(PluginCli, ListsKindsFromTheBuildTreeNextToTheExecutable) {
 
 TEST(PluginCli, LintUsesThePluginManifests) {
   // `target` and `bandwidth` exist only in the joint plug-in's manifest.
-  const fs::path f = fs::temp_directory_path() / "scn_plugin_lint.scn";
+  const fs::path f = scn::test::scratch("plugin_lint") / "lint.scn";
   std::ofstream(f) << "body Base { fixed = true }\n"
                       "body Arm { mass = 1 t  shape = box(10 m, 1 m, 1 m) }\n"
                       "joint J1 { kind = revolute  parent = Base  child = Arm  axis = [0, 1, 0] }\n"

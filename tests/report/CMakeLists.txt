@@ -1,5 +1,5 @@
 # scn report: the data side in C++, and the page itself in headless Chromium.
-scn_add_test(test_report SOURCES test_report.cpp DEPS scn::scn_report scn::scn_runtime scn::scn_dsl)
+scn_add_test(test_report SOURCES test_report.cpp DEPS scn_test_scratch scn::scn_report scn::scn_runtime scn::scn_dsl)
 
 # The page: a short run of the Table 3 arm, reported, opened in Chromium (screenshot pixels,
 # the slider moves a body, no network request). Exit 77 = skipped (no chromium or node).

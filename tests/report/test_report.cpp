@@ -12,6 +12,7 @@
 #include "scn/dsl/frontend.hpp"
 #include "scn/report/report.hpp"
 #include "scn/report/model_json.hpp"
+#include "scn_test/scratch.hpp"
 
 namespace fs = std::filesystem;
 using scn::report::Json;
@@ -19,10 +20,7 @@ using scn::report::Json;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("scn_report_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return scn::test::scratch("report_" + name);
 }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }

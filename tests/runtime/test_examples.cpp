@@ -10,48 +10,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "scn/dsl/frontend.hpp"
-#include "scn/dsl/manifests.hpp"
-#include "scn/plugin/export.hpp"
-#include "scn/plugin/registry.hpp"
-#include "scn/runtime/compile.hpp"
-#include "scn/runtime/simulation.hpp"
-
-SCN_PLUGIN_DECLARE_STATIC(scn_actors);
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
+#include "scn_test/shipped.hpp"
 
 using namespace scn;
+using test::Shipped;
+using test::source_dir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Shipped {
-  plugin::Registry registry;
-  Shipped() {
-    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
-    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-  }
-  dsl::ManifestRegistry manifests() const {
-    dsl::ManifestRegistry m;
-    for (const auto& a : registry.actors()) m.add_actor(*a.manifest);
-    for (const auto& f : registry.forces()) m.add_force(*f.manifest);
-    return m;
-  }
-  runtime::Factories factories() const {
-    runtime::Factories f;
-    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
-      return registry.create_actor(k, w, t, s);
-    };
-    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
-                     const plugin::Settings& s, const plugin::Environment& e) { return registry.create_force(k, w, n, t, s, e); };
-    return f;
-  }
-};
-
-std::string source_dir() {
-  const char* d = std::getenv("SCN_SOURCE_DIR");
-  return d ? d : ".";
-}
 
 struct ExampleRun {
   dsl::LoadResult loaded;
@@ -61,12 +27,8 @@ struct ExampleRun {
 
 // Loads an example with the settings' defaults from the plug-ins' manifests, as `scn run` does.
 dsl::LoadResult load_example(const Shipped& shipped, const std::string& name) {
-  static const dsl::ManifestRegistry manifests = shipped.manifests();
-  dsl::LoadOptions lo;
-  lo.stdlib_dir = source_dir() + "/stdlib";
-  lo.manifests = &manifests;
-  dsl::LoadResult loaded = dsl::load_file(source_dir() + "/examples/" + name, lo);
-  EXPECT_EQ(loaded.diagnostics.error_count(), 0u) << name;
+  dsl::LoadResult loaded = shipped.example(name);
+  EXPECT_EQ(loaded.diagnostics.error_count(), 0u) << name << "\n" << test::diagnostics(loaded);
   return loaded;
 }
 
@@ -74,10 +36,10 @@ ExampleRun run_example(const std::string& name, double record) {
   Shipped shipped;
   ExampleRun r;
   r.loaded = load_example(shipped, name);
-  runtime::Simulation sim(runtime::compile(r.loaded.doc, &r.loaded.sources, shipped.manifests()), shipped.factories());
+  runtime::Simulation sim = shipped.simulation(r.loaded);
   runtime::RunOptions o;
   o.record_interval = record;
-  r.out = fs::temp_directory_path() / ("scn_example_" + name);
+  r.out = test::scratch("example_" + name);
   o.output_dir = r.out.string();
   r.result = sim.run(o);
   return r;
@@ -202,11 +164,11 @@ TEST(Examples, SameInputSameBytes) {
 TEST(Examples, ResetRunRepeatsTheFirst) {
   Shipped shipped;
   const dsl::LoadResult loaded = load_example(shipped, "double_pendulum.scn");
-  runtime::Simulation sim(runtime::compile(loaded.doc, &loaded.sources, shipped.manifests()), shipped.factories());
+  runtime::Simulation sim = shipped.simulation(loaded);
   std::string first, replay;
   for (std::string* into : {&first, &replay}) {
     runtime::RunOptions o;
-    const fs::path out = fs::temp_directory_path() / "scn_example_reset";
+    const fs::path out = test::scratch("example_reset");
     o.output_dir = out.string();
     ASSERT_TRUE(sim.run(o).ok);
     *into = slurp(out / "timeseries.csv") + slurp(out / "events.jsonl") + slurp(out / "summary.json");

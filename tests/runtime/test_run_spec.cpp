@@ -11,62 +11,23 @@
 #include <random>
 #include <sstream>
 
-#include "scn/dsl/frontend.hpp"
 #include "scn/dsl/plan.hpp"
-#include "scn/dsl/manifests.hpp"
-#include "scn/plugin/export.hpp"
 #include "scn/plugin/observables.hpp"
-#include "scn/plugin/registry.hpp"
-#include "scn/runtime/compile.hpp"
-#include "scn/runtime/simulation.hpp"
-
-SCN_PLUGIN_DECLARE_STATIC(scn_actors);
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
+#include "scn_test/shipped.hpp"
 
 using namespace scn;
+using test::Shipped;
+using test::source_dir;
 namespace fs = std::filesystem;
 
 namespace {
 
 constexpr double kG = 9.80665;
 
-struct Shipped {
-  plugin::Registry registry;
-  dsl::ManifestRegistry manifests;
-  Shipped() {
-    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
-    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-    for (const auto& a : registry.actors()) manifests.add_actor(*a.manifest);
-    for (const auto& f : registry.forces()) manifests.add_force(*f.manifest);
-  }
-  runtime::Factories factories() const {
-    runtime::Factories f;
-    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
-      return registry.create_actor(k, w, t, s);
-    };
-    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
-                     const plugin::Settings& s, const plugin::Environment& e) {
-      return registry.create_force(k, w, n, t, s, e);
-    };
-    return f;
-  }
-};
-
-std::string source_dir() {
-  const char* d = std::getenv("SCN_SOURCE_DIR");
-  return d ? d : ".";
-}
-
 /// Loads scenario text (written to a file of its own, as a user would) and checks it lints.
 dsl::LoadResult load_text(const Shipped& s, const std::string& name, const std::string& text, std::string* errors = nullptr) {
-  const fs::path file = fs::temp_directory_path() / ("scn_runspec_" + name + ".scn");
-  std::ofstream(file) << text;
-  dsl::LoadOptions lo;
-  lo.stdlib_dir = source_dir() + "/stdlib";
-  lo.manifests = &s.manifests;
-  dsl::LoadResult r = dsl::load_file(file.string(), lo);
-  std::string all;
-  for (const auto& d : r.diagnostics.all()) all += dsl::format_text(r.sources, d);
+  dsl::LoadResult r = s.text(test::scratch("runspec_src_" + name), name, text);
+  const std::string all = test::diagnostics(r);
   if (errors != nullptr) *errors = all;
   else EXPECT_EQ(r.diagnostics.error_count(), 0u) << all;
   return r;
@@ -80,12 +41,12 @@ struct RunOut {
 RunOut run_text(const std::string& name, const std::string& text, double record = 0.1, double until = devs::kInfinity) {
   Shipped s;
   const dsl::LoadResult r = load_text(s, name, text);
-  runtime::Simulation sim(runtime::compile(r.doc, &r.sources, s.manifests), s.factories());
+  runtime::Simulation sim = s.simulation(r);
   runtime::RunOptions o;
   o.record_interval = record;
   o.until = until;
   RunOut out;
-  out.out = fs::temp_directory_path() / ("scn_runspec_" + name);
+  out.out = test::scratch("runspec_" + name);
   o.output_dir = out.out.string();
   out.result = sim.run(o);
   EXPECT_TRUE(out.result.ok) << out.result.error;
@@ -257,7 +218,7 @@ TEST(RunSpec, ResultsNameObservablesAndLogTransitions) {
 }
 
 TEST(RunSpec, StaleResultsOfAnEarlierRunAreRemoved) {
-  const fs::path dir = fs::temp_directory_path() / "scn_runspec_stale";
+  const fs::path dir = test::scratch("runspec_stale");
   fs::create_directories(dir);
   std::ofstream(dir / "timeseries.h5") << "old";
   const RunOut r = run_text("stale", kArm);

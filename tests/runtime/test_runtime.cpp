@@ -1,5 +1,5 @@
 // The runtime on the paper's examples, with small actor kinds defined here (the shipped
-// plug-ins are tested on their own): compile, run, results, determinism, failures.
+// plug-ins are tested on their own): compile, run, results, failures (byte-for-byte determinism: test_examples).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +15,7 @@
 #include "scn/dsl/manifests.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
+#include "scn_test/scratch.hpp"
 
 #include <hdf5.h>
 
@@ -120,10 +121,7 @@ runtime::Factories test_factories() {
   return f;
 }
 
-std::string source_dir() {
-  const char* d = std::getenv("SCN_SOURCE_DIR");
-  return d ? d : ".";
-}
+using test::source_dir;
 
 dsl::LoadResult load(const std::string& path, const dsl::LoadOptions& o = {}) {
   dsl::LoadOptions opt = o;
@@ -153,7 +151,7 @@ TEST(Runtime, DoublePendulumActorsEndInThePapersOrder) {
   auto doc = load(source_dir() + "/examples/double_pendulum.scn");
   runtime::Simulation sim(runtime::compile(doc.doc, &doc.sources, dsl::builtin_manifests()), test_factories());
   runtime::RunOptions o;
-  const fs::path out = fs::temp_directory_path() / "scn_test_dp";
+  const fs::path out = test::scratch("dp");
   o.output_dir = out.string();
   const runtime::RunResult r = sim.run(o);
   ASSERT_TRUE(r.ok) << r.error;
@@ -187,25 +185,6 @@ TEST(Runtime, DoublePendulumActorsEndInThePapersOrder) {
   EXPECT_FALSE(fs::exists(out / "summary.json.tmp"));
 }
 
-TEST(Runtime, SameInputSameBytes) {
-  auto doc = load(source_dir() + "/examples/double_pendulum.scn");
-  std::string files[2][3];
-  for (int k = 0; k < 2; ++k) {
-    runtime::Simulation sim(runtime::compile(doc.doc, &doc.sources, dsl::builtin_manifests()), test_factories());
-    runtime::RunOptions o;
-    const fs::path out = fs::temp_directory_path() / ("scn_test_det" + std::to_string(k));
-    o.output_dir = out.string();
-    ASSERT_TRUE(sim.run(o).ok);
-    files[k][0] = slurp(out / "timeseries.csv");
-    files[k][1] = slurp(out / "events.jsonl");
-    files[k][2] = slurp(out / "summary.json");
-  }
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_FALSE(files[0][i].empty());
-    EXPECT_EQ(files[0][i], files[1][i]) << "file " << i;
-  }
-}
-
 TEST(Runtime, NumericalBlowUpNamesTheTimeAndLikelyCauseAndKeepsResults) {
   // A 1 t mass on a very stiff wire with a far too long explicit step.
   const std::string text = R"(
@@ -221,12 +200,12 @@ force gravity G { }
 init { Mass.position = [0, 0, 4] m }
 action Hold { start at 0 s  do normal  until elapsed 10 s }
 )";
-  const fs::path file = fs::temp_directory_path() / "scn_blowup.scn";
+  const fs::path file = test::scratch("blowup_src") / "blowup.scn";
   { std::ofstream(file) << text; }
   auto doc = load(file.string());
   runtime::Simulation sim(runtime::compile(doc.doc, &doc.sources, dsl::builtin_manifests()), test_factories());
   runtime::RunOptions o;
-  const fs::path out = fs::temp_directory_path() / "scn_test_blowup";
+  const fs::path out = test::scratch("blowup");
   o.output_dir = out.string();
   const runtime::RunResult r = sim.run(o);
   ASSERT_FALSE(r.ok);
@@ -245,7 +224,7 @@ TEST(Runtime, LargeTimeSeriesAlsoGoesToHdf5) {
   runtime::RunOptions o;
   o.record_interval = 0.01;
   o.hdf5_threshold = 10'000;  // this run records about 4500 rows of 24 values
-  const fs::path out = fs::temp_directory_path() / "scn_test_h5";
+  const fs::path out = test::scratch("h5");
   fs::remove_all(out);
   o.output_dir = out.string();
   ASSERT_TRUE(sim.run(o).ok);

@@ -10,15 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "scn/dsl/frontend.hpp"
-#include "scn/dsl/manifests.hpp"
-#include "scn/plugin/export.hpp"
-#include "scn/plugin/registry.hpp"
-#include "scn/runtime/compile.hpp"
-#include "scn/runtime/simulation.hpp"
-
-SCN_PLUGIN_DECLARE_STATIC(scn_actors);
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
+#include "scn_test/shipped.hpp"
 
 using namespace scn;
 namespace fs = std::filesystem;
@@ -27,32 +19,11 @@ namespace {
 
 constexpr double kG = 9.80665;
 
-struct Shipped {
-  plugin::Registry registry;
-  dsl::ManifestRegistry manifests;
-  Shipped() {
-    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
-    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-    for (const auto& a : registry.actors()) manifests.add_actor(*a.manifest);
-    for (const auto& f : registry.forces()) manifests.add_force(*f.manifest);
-  }
-  runtime::Factories factories() const {
-    runtime::Factories f;
-    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
-      return registry.create_actor(k, w, t, s);
-    };
-    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
-                     const plugin::Settings& s, const plugin::Environment& e) { return registry.create_force(k, w, n, t, s, e); };
-    return f;
-  }
+/// An example (empty text) or scenario text, checked clean.
+struct Shipped : test::Shipped {
   dsl::LoadResult load(const std::string& name, const std::string& text) const {
-    dsl::LoadOptions lo;
-    const char* d = std::getenv("SCN_SOURCE_DIR");
-    lo.stdlib_dir = std::string(d ? d : ".") + "/stdlib";
-    lo.manifests = &manifests;
-    dsl::LoadResult r = text.empty() ? dsl::load_file(std::string(d ? d : ".") + "/examples/" + name, lo)
-                                     : dsl::load_text(name, text, lo);
-    EXPECT_EQ(r.diagnostics.error_count(), 0u) << name;
+    dsl::LoadResult r = text.empty() ? example(name) : dsl::load_text(name, text, options());
+    EXPECT_EQ(r.diagnostics.error_count(), 0u) << name << "\n" << test::diagnostics(r);
     return r;
   }
 };
@@ -77,7 +48,7 @@ init {
 TEST(RuntimeStatics, BoxOnTheGroundCarriesItsWeightInTheContacts) {
   Shipped shipped;
   const dsl::LoadResult loaded = shipped.load("box.scn", kBox);
-  runtime::Simulation sim(runtime::compile(loaded.doc, &loaded.sources, shipped.manifests), shipped.factories());
+  runtime::Simulation sim = shipped.simulation(loaded);
   const runtime::StaticsReport& st = sim.statics();
   ASSERT_TRUE(st.solved);
   ASSERT_TRUE(st.result.converged) << st.result.message;
@@ -101,12 +72,12 @@ TEST(RuntimeStatics, BoxOnTheGroundCarriesItsWeightInTheContacts) {
 TEST(RuntimeStatics, TableThreeStartsAtRestWithTheBlockWeightOnW1) {
   Shipped shipped;
   const dsl::LoadResult loaded = shipped.load("two_link_arm.scn", "");
-  runtime::Simulation sim(runtime::compile(loaded.doc, &loaded.sources, shipped.manifests), shipped.factories());
+  runtime::Simulation sim = shipped.simulation(loaded);
   ASSERT_TRUE(sim.statics().result.converged) << sim.statics().result.message;
   runtime::RunOptions o;
   o.record_interval = 0.1;
   o.until = 1.0;
-  const fs::path out = fs::temp_directory_path() / "scn_statics_table3";
+  const fs::path out = test::scratch("statics_table3");
   o.output_dir = out.string();
   const runtime::RunResult r = sim.run(o);
   ASSERT_TRUE(r.ok) << r.error;
@@ -166,7 +137,7 @@ init { Block.position = [0, 0, 10] m }
 )";
   const dsl::LoadResult loaded = shipped.load("short.scn", text);
   try {
-    runtime::Simulation sim(runtime::compile(loaded.doc, &loaded.sources, shipped.manifests), shipped.factories());
+    runtime::Simulation sim = shipped.simulation(loaded);
     FAIL() << "statics balanced a block no wire can reach";
   } catch (const runtime::StaticsError& e) {
     const std::string m = e.what();
@@ -177,7 +148,7 @@ init { Block.position = [0, 0, 10] m }
   // With statics off the run starts from the given positions as they are.
   dsl::LoadResult off = shipped.load("short_off.scn", text + "init { statics = off }\n");
   EXPECT_FALSE(off.doc.model.init.statics);
-  runtime::Simulation sim(runtime::compile(off.doc, &off.sources, shipped.manifests), shipped.factories());
+  runtime::Simulation sim = shipped.simulation(off);
   EXPECT_FALSE(sim.statics().solved);
 }
 
