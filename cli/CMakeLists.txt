@@ -4,7 +4,7 @@ add_subdirectory(sweep)
 add_subdirectory(report)
 add_executable(scn main.cpp lint_command.cpp plan_command.cpp plugins_command.cpp plugin_support.cpp run_command.cpp
                    sweep_command.cpp statics_command.cpp report_command.cpp)
-target_link_libraries(scn PRIVATE scn::scn_sweep scn::scn_dsl scn::scn_plugin scn::scn_runtime scn::scn_report CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(scn PRIVATE scn::scn_sweep scn::scn_dsl scn::scn_plugin scn::scn_runtime scn::scn_io scn::scn_report CLI11::CLI11 nlohmann_json::nlohmann_json)
 scn_warnings(scn)
 target_compile_definitions(scn PRIVATE SCN_VERSION="${PROJECT_VERSION}")
 # The shipped plug-ins are found next to the executable (<build>/plugins); build them with it.

@@ -34,4 +34,30 @@ void print_report(const plugin::LoadReport& report, std::ostream& err) {
   for (const auto& w : report.warnings) err << "scn: warning: " << w << "\n";
 }
 
+runtime::Factories factories_of(const plugin::Registry& reg) {
+  runtime::Factories f;
+  f.actor = [&reg](const std::string& kind, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
+    return reg.create_actor(kind, w, t, s);
+  };
+  f.force = [&reg](const std::string& kind, const mbd::World& w, const std::string& name, const plugin::Target& t,
+                   const plugin::Settings& s, const plugin::Environment& e) { return reg.create_force(kind, w, name, t, s, e); };
+  return f;
+}
+
+int load_checked(const std::string& file, const std::vector<std::pair<std::string, std::string>>& overrides,
+                 const LoadedPlugins& plugins, const char* undone, std::ostream& err, dsl::LoadResult& loaded) {
+  dsl::LoadOptions lo;
+  lo.overrides = overrides;
+  lo.manifests = &plugins.manifests;
+  loaded = dsl::load_file(file, lo);
+  for (const auto& d : loaded.diagnostics.all()) err << dsl::format_text(loaded.sources, d);
+  if (loaded.unreadable) return 2;
+  if (loaded.diagnostics.error_count() > 0) {
+    err << "scn: " << file << ": " << loaded.diagnostics.error_count() << " error(s); nothing was " << undone
+        << " (see `scn lint " << file << "`)\n";
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace scn::cli

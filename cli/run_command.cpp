@@ -2,18 +2,14 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
-#include <cstdio>
 #include <iomanip>
 #include <iostream>
-#include <cerrno>
-#include <cstring>
-#include <fcntl.h>
-#include <filesystem>
 #include <unistd.h>
 
 #include "commands.hpp"
 #include "plugin_support.hpp"
 #include "scn/dsl/frontend.hpp"
+#include "scn/io/files.hpp"
 #include "scn/report/model_json.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/dsl/text.hpp"
@@ -31,38 +27,6 @@ extern "C" void on_stop_signal(int s) {
   g_signal.store(s);
 }
 
-// Creates the results folder and writes a small file into it, so that a folder that cannot
-// be written (a regular file in the way, read-only, a full disk) is an error before t = 0.
-bool probe_output(const std::string& dir, std::string& why) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-    why = "'" + dir + "' exists and is not a folder";
-    return false;
-  }
-  fs::create_directories(dir, ec);
-  if (ec) {
-    why = "cannot create folder '" + dir + "': " + ec.message();
-    return false;
-  }
-  const fs::path probe = fs::path(dir) / (".scn-write-probe-" + std::to_string(::getpid()));
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) {
-    why = "cannot write into '" + dir + "': " + std::strerror(errno);
-    return false;
-  }
-  const std::string bytes(4096, '\n');
-  const bool ok = ::write(fd, bytes.data(), bytes.size()) == static_cast<ssize_t>(bytes.size()) && ::fsync(fd) == 0;
-  const int write_errno = errno;
-  ::close(fd);
-  fs::remove(probe, ec);
-  if (!ok) {
-    why = "cannot write into '" + dir + "': " + std::strerror(write_errno);
-    return false;
-  }
-  return true;
-}
-
 std::string seconds_text(double s) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(s < 100 ? 3 : 1) << s;
@@ -75,29 +39,16 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   auto plugins = load_plugins(o.plugin_path);
   print_report(plugins->report, err);
 
-  dsl::LoadOptions lo;
-  lo.overrides = o.overrides;
-  lo.manifests = &plugins->manifests;
-  dsl::LoadResult loaded = dsl::load_file(o.file, lo);
-  for (const auto& d : loaded.diagnostics.all()) err << dsl::format_text(loaded.sources, d);
-  if (loaded.unreadable) return 2;
-  if (loaded.diagnostics.error_count() > 0) {
-    err << "scn: " << o.file << ": " << loaded.diagnostics.error_count()
-        << " error(s); nothing was run (see `scn lint " << o.file << "`)\n";
-    return 1;
-  }
-  if (std::string why; !o.output_dir.empty() && !probe_output(o.output_dir, why)) {
-    err << "scn: error: " << why << "; nothing was run (choose another folder with -o)\n";
+  dsl::LoadResult loaded;
+  if (const int code = load_checked(o.file, o.overrides, *plugins, "run", err, loaded)) return code;
+  try {
+    if (!o.output_dir.empty()) io::prepare_results_folder(o.output_dir);
+  } catch (const io::WriteError& e) {
+    err << "scn: error: " << e.what() << "; nothing was run (choose another folder with -o)\n";
     return 2;
   }
 
-  const plugin::Registry& reg = plugins->registry;
-  runtime::Factories f;
-  f.actor = [&reg](const std::string& kind, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
-    return reg.create_actor(kind, w, t, s);
-  };
-  f.force = [&reg](const std::string& kind, const mbd::World& w, const std::string& name, const plugin::Target& t,
-                   const plugin::Settings& s, const plugin::Environment& e) { return reg.create_force(kind, w, name, t, s, e); };
+  const runtime::Factories f = factories_of(plugins->registry);
 
   std::unique_ptr<runtime::Simulation> sim;
   try {

@@ -1,6 +1,11 @@
 #include "scn/io/files.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -36,16 +41,23 @@ const std::vector<std::string>& result_files() {
 void prepare_results_folder(const std::string& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw WriteError("the output folder '" + dir + "' is a file: name a folder (it is created if missing)");
+    throw WriteError("the output folder '" + dir + "' exists and is not a folder");
   fs::create_directories(dir, ec);
-  if (ec) throw WriteError("cannot create the output folder '" + dir + "': " + ec.message());
-  const fs::path probe = fs::path(dir) / ".scn-write-probe";
-  {
-    std::ofstream f(probe, std::ios::binary | std::ios::trunc);
-    if (!f || !(f << "probe") || !f.flush())
-      throw WriteError("cannot write into the output folder '" + dir + "': check its permissions and the free disk space");
-  }
+  if (ec) throw WriteError("cannot create folder '" + dir + "': " + ec.message());
+  // A block written and synced, so that a read-only folder or a full disk shows before t = 0.
+  const fs::path probe = fs::path(dir) / (".scn-write-probe-" + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0)
+    throw WriteError("cannot write into the output folder '" + dir + "': " + std::strerror(errno) +
+                     " (check its permissions)");
+  const std::string block(4096, '\n');
+  const bool written = ::write(fd, block.data(), block.size()) == static_cast<ssize_t>(block.size()) && ::fsync(fd) == 0;
+  const int write_errno = errno;
+  ::close(fd);
   fs::remove(probe, ec);
+  if (!written)
+    throw WriteError("cannot write into the output folder '" + dir + "': " + std::strerror(write_errno) +
+                     " (check the free disk space)");
   for (const std::string& name : result_files()) {
     for (const char* suffix : {"", ".partial", ".tmp"}) fs::remove(fs::path(dir) / (name + suffix), ec);
   }
