@@ -121,8 +121,10 @@ std::string difference(const json& old_def, const json& new_def) {
 }
 
 std::string signal_name(int sig) {
+  const char* abbrev = ::sigabbrev_np(sig);  // "ABRT"
   const char* s = ::strsignal(sig);
-  return "killed by signal " + std::to_string(sig) + (s ? std::string(" (") + s + ")" : std::string());
+  return "killed by signal " + (abbrev ? "SIG" + std::string(abbrev) : std::to_string(sig)) +
+         (s ? std::string(" (") + s + ")" : std::string());
 }
 
 }  // namespace

@@ -12,3 +12,7 @@ find_program(SCN_MPIRUN NAMES mpirun mpiexec)
 if(MPI_C_FOUND AND SCN_MPIRUN AND NOT SCN_SANITIZE)
   target_compile_definitions(test_sweep PRIVATE SCN_MPIRUN="${SCN_MPIRUN}")
 endif()
+# A plug-in whose force module aborts its process: a sweep case that crashes.
+scn_add_plugin(scn_test_abort_at SOURCES aborting_plugin.cpp OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/abort_plugin)
+add_dependencies(test_sweep scn_test_abort_at)
+target_compile_definitions(test_sweep PRIVATE SCN_TEST_ABORT_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/abort_plugin")

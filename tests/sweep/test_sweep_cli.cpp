@@ -219,6 +219,32 @@ TEST(SweepCli, FailingCaseIsRecordedAndTheSweepGoesOn) {
   EXPECT_EQ(read(dir + "/sw/cases/0001/case.json"), marker);
 }
 
+#ifdef SCN_TEST_ABORT_PLUGIN_DIR
+TEST(SweepCli, CrashedCaseIsRecordedWithItsSignalAndTheSweepGoesOn) {
+  const std::string dir = unique_dir();
+  // A plug-in force module that aborts its process once t reaches `crash_at`.
+  std::string text = "param crash_at = 1000 s\n" + test::hoist_scenario();
+  text.replace(text.find("force gravity G { }"), 19, "force gravity G { }\nforce abort_at X { time = crash_at }");
+  write(dir + "/hoist.scn", text);
+  const std::string cmd = "sweep " + dir + "/hoist.scn -o " + dir + "/sw -q -j 2 --plugin-path " +
+                          SCN_TEST_ABORT_PLUGIN_DIR + " --list 'crash_at=0.5 s,1000 s'";
+  const Result r = scn(dir, cmd);
+  EXPECT_EQ(r.code, 1) << r.out;
+  const auto j = nlohmann::json::parse(read(dir + "/sw/sweep.json"));
+  ASSERT_EQ(j["cases"].size(), 2u) << j.dump(2);
+  EXPECT_EQ(j["cases"][0]["status"], "crashed") << j["cases"][0].dump();
+  EXPECT_NE(j["cases"][0]["reason"].get<std::string>().find("SIGABRT"), std::string::npos) << j["cases"][0].dump();
+  EXPECT_EQ(j["cases"][0]["passed"], false);
+  EXPECT_EQ(j["cases"][1]["status"], "ok") << j["cases"][1].dump();
+  const auto marker = nlohmann::json::parse(read(dir + "/sw/cases/0001/case.json"));
+  EXPECT_EQ(marker["exit_status"], -SIGABRT);
+  // A crashed case is complete: the same command again runs nothing and rewrites nothing.
+  const std::string before = read(dir + "/sw/cases/0001/case.json");
+  EXPECT_EQ(scn(dir, cmd).code, 1);
+  EXPECT_EQ(read(dir + "/sw/cases/0001/case.json"), before);
+}
+#endif
+
 TEST(SweepCli, MonteCarloWithASeedIsReproducible) {
   const std::string dir = unique_dir();
   write(dir + "/hoist.scn", test::hoist_scenario());
