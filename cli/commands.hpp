@@ -70,8 +70,10 @@ struct ReportOptions {
   std::string scenario;            // --scenario: take the model and actor graph from this file
                                    // when the folder has no model.json
   std::size_t vtk_frames = 500;    // --vtk-frames
+  std::string rows, cols;          // --rows, --cols: a sweep folder's operability table
   std::vector<std::string> plugin_path;
 };
+// A folder written by `scn sweep` gives its operability page instead (docs/sweep.md).
 // Exit code: 0 written, 1 the folder (or the scenario) could not be read or is malformed.
 int report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 

@@ -96,11 +96,13 @@ int main(int argc, char** argv) {
 
   scn::cli::ReportOptions report;
   auto* report_cmd = app.add_subcommand("report", "turn a results folder into one offline HTML page (and a VTK series)");
-  report_cmd->add_option("dir", report.dir, "results folder written by `scn run`")->required();
+  report_cmd->add_option("dir", report.dir, "results folder written by `scn run` (or `scn sweep`)")->required();
   report_cmd->add_option("-o,--output", report.output, "HTML file (default: DIR/report.html)");
   report_cmd->add_option("--vtk", report.vtk_dir, "also write a VTK series of bodies and wires for ParaView here");
   report_cmd->add_option("--vtk-frames", report.vtk_frames, "frames of the VTK series at most (default 500)");
   report_cmd->add_option("--scenario", report.scenario, "scenario file for the shapes and the actor graph when DIR has no model.json");
+  report_cmd->add_option("--rows", report.rows, "a sweep folder: the operability table's row parameter (default: the first)");
+  report_cmd->add_option("--cols", report.cols, "a sweep folder: its column parameter (default: the second)");
   report_cmd->add_option("--plugin-path", report.plugin_path, "a folder of plug-ins, searched first (repeatable)");
 
   // Exit codes (docs/language.md): 0 ok, 1 the file has errors or the run failed, 2 could not

@@ -16,6 +16,26 @@ int report(const ReportOptions& o, std::ostream& out, std::ostream& err) {
   namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    if (report::is_sweep_folder(o.dir)) {
+      report::SweepPageOptions so;
+      so.rows = o.rows;
+      so.cols = o.cols;
+      so.title = fs::path(o.dir).filename().string();
+      const report::Json sweep = report::read_sweep(o.dir);
+      const std::string html = report::sweep_page_html(sweep, so);
+      const std::string path = o.output.empty() ? (fs::path(o.dir) / "report.html").string() : o.output;
+      std::ofstream f(path, std::ios::binary);
+      if (!f || !(f << html)) {
+        err << "scn report: error: cannot write '" << path << "'\n";
+        return 1;
+      }
+      out << path << ": the operability page of " << sweep["cases"].size() << " cases\n";
+      return 0;
+    }
+    if (!o.rows.empty() || !o.cols.empty()) {
+      err << "scn report: error: --rows and --cols are for a sweep folder; " << o.dir << " has no sweep.json\n";
+      return 1;
+    }
     report::Results r = report::read_results(o.dir);
     if (!r.model.is_object() && !o.scenario.empty()) {
       const auto plugins = load_plugins(o.plugin_path);

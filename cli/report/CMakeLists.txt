@@ -2,7 +2,7 @@
 # The page's script is bundled from web/src with esbuild from web/node_modules (installed by
 # scripts/setup.sh with `npm ci`); the bundle, the style and the template go to
 # <build>/cli/report/assets, whose path is compiled in, and are installed to share/scn/report.
-scn_add_library(scn_report SOURCES src/results.cpp src/page.cpp src/vtk.cpp src/model_json.cpp
+scn_add_library(scn_report SOURCES src/results.cpp src/page.cpp src/vtk.cpp src/model_json.cpp src/sweep_page.cpp
   DEPS scn::scn_dsl scn::scn_io nlohmann_json::nlohmann_json)
 
 set(SCN_REPORT_ASSETS_DIR ${CMAKE_CURRENT_BINARY_DIR}/assets)

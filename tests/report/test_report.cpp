@@ -285,3 +285,62 @@ TEST(ReportPageHtml, TextFromTheRunCannotEndTheDataBlock) {
   EXPECT_EQ(page.find("@@TITLE@@"), std::string::npos);  // every marker filled, once
   EXPECT_NE(page.find("default-src 'none'"), std::string::npos);
 }
+
+// A 2 × 2 sweep over mass × rate, plus a third parameter that doubles every cell: the
+// operability cell gathers its two cases (fail when one failed, the smallest margin).
+namespace {
+Json sweep_case(const std::string& id, const char* mass, const char* rate, const char* seed, Json passed, double margin,
+                double tension) {
+  Json c;
+  c["id"] = id;
+  c["params"] = {{"mass", mass}, {"rate", rate}, {"seed", seed}};
+  c["status"] = passed.is_null() ? "incomplete" : "ok";
+  c["passed"] = passed;
+  c["verdict"] = passed.is_boolean() ? Json(passed.get<bool>() ? "pass" : "fail") : Json(nullptr);
+  c["margin"] = margin;
+  c["max_tension"] = {{"W1", tension}};
+  c["max_tension_overall"] = tension;
+  return c;
+}
+}  // namespace
+
+TEST(ReportSweep, OperabilityCellsGatherTheOtherParameters) {
+  Json s;
+  s["parameters"] = {"mass", "rate", "seed"};
+  for (const char* p : {"mass", "rate", "seed"}) s["values"][p] = Json::array();
+  for (const char* m : {"40 t", "60 t"}) s["values"]["mass"].push_back({{"text", m}});
+  for (const char* r : {"1 m/min", "3 m/min"}) s["values"]["rate"].push_back({{"text", r}});
+  for (const char* k : {"1", "2"}) s["values"]["seed"].push_back({{"text", k}});
+  s["wires"] = {"W1"};
+  s["counts"] = {{"cases", 8}, {"passed", 6}};
+  s["cases"] = {sweep_case("0001", "40 t", "1 m/min", "1", true, 0.50, 4e5), sweep_case("0002", "40 t", "1 m/min", "2", true, 0.40, 4.1e5),
+                sweep_case("0003", "40 t", "3 m/min", "1", true, 0.30, 4.5e5), sweep_case("0004", "40 t", "3 m/min", "2", true, 0.35, 4.4e5),
+                sweep_case("0005", "60 t", "1 m/min", "1", true, 0.20, 6e5), sweep_case("0006", "60 t", "1 m/min", "2", nullptr, 0.25, 6e5),
+                sweep_case("0007", "60 t", "3 m/min", "1", false, -0.05, 7e5), sweep_case("0008", "60 t", "3 m/min", "2", true, 0.10, 6.8e5)};
+  scn::report::SweepPageOptions o;
+  const std::string page = scn::report::sweep_page_html(s, o);
+  // Rows in the order of values.mass, cells in the order of values.rate.
+  const auto row40 = page.find("<tr><th>40 t</th>"), row60 = page.find("<tr><th>60 t</th>");
+  ASSERT_NE(row40, std::string::npos);
+  ASSERT_NE(row60, std::string::npos);
+  const std::string r40 = page.substr(row40, page.find("</tr>", row40) - row40);
+  const std::string r60 = page.substr(row60, page.find("</tr>", row60) - row60);
+  EXPECT_NE(r40.find("title=\"cases 0001 0002\">pass<br><small>margin 40 %"), std::string::npos) << r40;
+  EXPECT_NE(r40.find("title=\"cases 0003 0004\">pass<br><small>margin 30 %"), std::string::npos) << r40;
+  EXPECT_NE(r60.find("class=\"open\""), std::string::npos) << r60;  // 0006 not complete
+  EXPECT_NE(r60.find("class=\"fail\" title=\"cases 0007 0008\">fail<br><small>margin -5 %"), std::string::npos) << r60;
+  EXPECT_NE(page.find("maximum tension of W1 (8 cases)"), std::string::npos);
+  EXPECT_EQ(page.find("<script"), std::string::npos);  // static: nothing to run, nothing to fetch
+
+  o.rows = "rate";
+  o.cols = "seed";
+  EXPECT_NE(scn::report::sweep_page_html(s, o).find("Operability: rate × seed"), std::string::npos);
+  o.rows = "weight";
+  try {
+    (void)scn::report::sweep_page_html(s, o);
+    FAIL() << "an unknown parameter was accepted";
+  } catch (const scn::report::ReportError& e) {
+    EXPECT_NE(std::string(e.what()).find("no parameter 'weight' (its parameters: mass, rate, seed)"), std::string::npos)
+        << e.what();
+  }
+}

@@ -71,6 +71,13 @@ TEST(SweepCli, GridCasesHaveTheBytesOfSingleRuns) {
   EXPECT_EQ(j["cases"][4]["status"], "ok");
   EXPECT_EQ(j["values"]["mass"].size(), 3u);
   EXPECT_NE(read(dir + "/sw/sweep.csv").find("0005,50 t,50000,2 m/min,"), std::string::npos);
+  // `scn report` on the folder: the operability page over the two parameters.
+  const Result rep = scn(dir, "report " + dir + "/sw --rows hoist_rate --cols mass");
+  ASSERT_EQ(rep.code, 0) << rep.out;
+  const std::string page = read(dir + "/sw/report.html");
+  EXPECT_NE(page.find("Operability: hoist_rate × mass"), std::string::npos);
+  EXPECT_NE(page.find("<tr><th>2 m/min</th>"), std::string::npos);
+  EXPECT_NE(page.find("title=\"cases 0005\">pass"), std::string::npos);
 }
 
 TEST(SweepCli, MpiRanksGiveTheAggregateOfLocalProcesses) {

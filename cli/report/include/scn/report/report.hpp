@@ -1,6 +1,7 @@
 #pragma once
 // scn report: a results folder → one self-contained HTML page (verdict, plots with the
-// actions' Gantt bars, actor graph, 3D replay) and a VTK series for ParaView.
+// actions' Gantt bars, actor graph, 3D replay) and a VTK series for ParaView; a sweep
+// folder → its operability page.
 // Input files and their shapes: docs/report.md.
 #include <cstddef>
 #include <nlohmann/json.hpp>
@@ -79,6 +80,21 @@ std::string page_html(const Results& results, const PageOptions& options);
 /// Finds the page's assets: $SCN_REPORT_ASSETS, then <exe>/../share/scn/report, then the
 /// build tree's folder configured by CMake. Throws ReportError saying how to install them.
 std::string find_assets();
+
+/// A folder written by `scn sweep` (it holds sweep.json)?
+bool is_sweep_folder(const std::string& dir);
+/// Reads <dir>/sweep.json (shape: docs/sweep.md); throws ReportError naming the file.
+Json read_sweep(const std::string& dir);
+
+struct SweepPageOptions {
+  std::string rows, cols;  // the operability table's parameters (default: the first two)
+  std::string title;       // empty: "sweep"
+};
+/// The sweep's page: counts, the operability table (pass/fail over rows × cols, each cell
+/// gathering the cases of the other parameters: its smallest margin or largest tension),
+/// histograms of each wire's maximum tension, of the margins and tilts, and the case list.
+/// Static HTML with inline style and SVG. Throws ReportError for an unknown parameter.
+std::string sweep_page_html(const Json& sweep, const SweepPageOptions& options);
 
 struct VtkSummary {
   std::size_t frames = 0;
