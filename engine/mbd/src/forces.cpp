@@ -26,12 +26,16 @@ double Gravity::do_potential_energy(const World& w, double) const {
 
 Wire::Wire(std::string name, const World& w, BodyRef a, const Vec3& point_a, BodyRef b, const Vec3& point_b,
            const Params& p)
-    : ForceElement(std::move(name)), a_(a), b_(b), pa_(point_a), pb_(point_b), p_(p), L0_(p.L0) {
+    : ForceElement(std::move(name)), a_(a), b_(b), pa_(point_a), pb_(point_b), p_(p), L0_(MotionProfile::hold(0.0, p.L0)) {
   const std::string n = "wire '" + this->name() + "'";
   if (!(p.EA > 0.0)) throw std::invalid_argument(n + ": EA must be > 0");
   if (!(p.damping >= 0.0)) throw std::invalid_argument(n + ": damping must be >= 0");
   if (p.parts < 1) throw std::invalid_argument(n + ": parts must be >= 1");
   if (!(p.L0 > 0.0)) throw std::invalid_argument(n + ": L0 must be > 0");
+  if (!(p.sheave_efficiency > 0.0 && p.sheave_efficiency <= 1.0))
+    throw std::invalid_argument(n + ": sheave efficiency must be in (0, 1]");
+  if (!(p.max_line_pull > 0.0)) throw std::invalid_argument(n + ": max_line_pull must be > 0");
+  if (!(p.max_rate > 0.0)) throw std::invalid_argument(n + ": max_rate must be > 0");
   if (a.is_ground() && b.is_ground()) throw std::invalid_argument(n + ": both ends on the ground");
   for (BodyRef r : {a, b})
     if (!r.is_ground() && (r.multibody >= w.num_multibodies() || r.body < 0 ||
@@ -41,14 +45,22 @@ Wire::Wire(std::string name, const World& w, BodyRef a, const Vec3& point_a, Bod
 
 void Wire::set_unstretched_length(double L0, double t) {
   if (!(L0 > 0.0)) throw std::invalid_argument("wire '" + name() + "': L0 must be > 0");
-  L0_ = L0;
-  t_set_ = t;
+  const double rate = L0_.rate(t);
+  L0_ = MotionProfile::move(t, L0, rate, rate, MotionProfile::kInfinity, std::nullopt);
 }
 
 void Wire::set_pay_rate(double rate, double t) {
-  L0_ = unstretched_length(t);
-  t_set_ = t;
+  L0_ = MotionProfile::move(t, L0_.position(t), rate, rate, MotionProfile::kInfinity, std::nullopt);
   rate_ = rate;
+}
+
+void Wire::set_length_profile(const MotionProfile& profile) { L0_ = profile; }
+
+double Wire::reeving_efficiency() const {
+  const double eta = p_.sheave_efficiency;
+  const int n = p_.parts;
+  if (eta >= 1.0) return 1.0;
+  return (1.0 - std::pow(eta, n)) / (n * (1.0 - eta));
 }
 
 double Wire::measure_length(const World& w) const {
@@ -63,6 +75,7 @@ void Wire::do_apply(const World& w, double t, ForceAccumulator& acc) {
   const double ldot = e.dot(w.point_velocity(b_, pb_) - w.point_velocity(a_, pa_));
   const double L0 = std::max(unstretched_length(t), 1e-9);
   const double eps = (l - L0) / L0;
+  rate_ = L0_.rate(t);
   const double eps_dot = ldot / L0 - l * rate_ / (L0 * L0);
   double tension = p_.EA * eps + p_.damping * p_.EA * eps_dot;
   length_ = l;

@@ -114,6 +114,8 @@ Model::Model(const MultibodySpec& spec) : name_(spec.name) {
     if (!is_rotation(js.parent_frame.rotation) || !is_rotation(js.child_frame.rotation))
       throw ModelError(jn + ": frame rotation is not a proper rotation matrix");
     if (!(js.lower <= js.upper)) throw ModelError(jn + ": lower limit above upper limit");
+    if (!(js.max_effort > 0.0)) throw ModelError(jn + ": max_torque / max_force must be > 0");
+    if (!(js.max_rate > 0.0)) throw ModelError(jn + ": max_rate must be > 0");
     if (!(js.damping >= 0.0)) throw ModelError(jn + ": damping must be >= 0");
   }
   for (std::size_t i = 0; i < spec.bodies.size(); ++i)
@@ -147,6 +149,7 @@ Model::Model(const MultibodySpec& spec) : name_(spec.name) {
   const int n = static_cast<int>(order.size());
   parent_.resize(n); idx_q_.resize(n); idx_v_.resize(n); nq_i_.resize(n); nv_i_.resize(n);
   type_.resize(n); damping_.resize(n); lower_.resize(n); upper_.resize(n); mass_.resize(n);
+  max_effort_.resize(n); max_rate_.resize(n);
   body_names_.resize(n); joint_names_.resize(n); shapes_.resize(n); X_tree_.resize(n);
   I_.resize(n); com_.resize(n); internal_in_user_.resize(n);
   std::vector<Mat3> axis_align(n, Mat3::Identity());
@@ -161,6 +164,7 @@ Model::Model(const MultibodySpec& spec) : name_(spec.name) {
     idx_q_[k] = nq_; idx_v_[k] = nv_;
     nq_ += nq_i_[k]; nv_ += nv_i_[k];
     damping_[k] = js.damping; lower_[k] = js.lower; upper_[k] = js.upper;
+    max_effort_[k] = js.max_effort; max_rate_[k] = js.max_rate;
     body_names_[k] = b.name; joint_names_[k] = js.name; shapes_[k] = b.shape;
     mass_[k] = b.mass;
     if (uses_axis(js.type)) axis_align[k] = align_z_to(js.axis.normalized());

@@ -1,5 +1,8 @@
 #include <scn/mbd/world.hpp>
 
+#include <scn/mbd/hybrid.hpp>
+
+#include <algorithm>
 #include <stdexcept>
 
 namespace scn::mbd {
@@ -49,12 +52,6 @@ void ForceAccumulator::add_joint_force(int mb, int joint, int k, double value) {
   world_->tau_(world_->v_off_[mb] + world_->models_[mb]->idx_v(joint) + k) += value;
 }
 
-void ForceAccumulator::add_actuator_force(int mb, int joint, int k, double value) {
-  const int i = world_->v_off_[mb] + world_->models_[mb]->idx_v(joint) + k;
-  world_->tau_(i) += value;
-  world_->actuation_(i) += value;
-}
-
 // ---- World ----
 
 World::World() { acc_.world_ = this; }
@@ -70,11 +67,15 @@ int World::add_multibody(const Model& model) {
   nq_ += model.nq();
   nv_ += model.nv();
   tau_input_ = VecX::Zero(nv_);
-  actuation_ = VecX::Zero(nv_);
   tau_ = VecX::Zero(nv_);
   q_ = initial_state().head(nq_);
   v_ = VecX::Zero(nv_);
   damping_.conservativeResize(nv_);
+  qdd_prescribed_ = VecX::Zero(nv_);
+  effort_ = VecX::Zero(nv_);
+  drive_ = VecX::Zero(nv_);
+  qdd_scratch_ = VecX::Zero(nv_);
+  prescribed_joint_.emplace_back(model.num_bodies(), 0);
   for (int i = 0; i < model.num_bodies(); ++i)
     damping_.segment(v_off_.back() + model.idx_v(i), model.joint_nv(i)).setConstant(model.joint_damping(i));
   return static_cast<int>(models_.size()) - 1;
@@ -130,39 +131,112 @@ double World::joint_input(int mb, int joint, int k) const {
 
 void World::clear_joint_inputs() { tau_input_.setZero(); }
 
+void World::prescribe(int mb, int joint, const MotionProfile& profile) {
+  const Model& m = *models_[mb];
+  const JointType t = m.joint_type(joint);
+  if (t != JointType::revolute && t != JointType::prismatic)
+    throw std::invalid_argument("joint '" + m.joint_name(joint) + "': only revolute and prismatic joints can be prescribed");
+  for (Prescribed& p : prescribed_) {
+    if (p.mb == mb && p.joint == joint) {
+      p.profile = profile;
+      return;
+    }
+  }
+  prescribed_.push_back(Prescribed{mb, joint, q_off_[mb] + m.idx_q(joint), v_off_[mb] + m.idx_v(joint), profile});
+  prescribed_joint_[mb][joint] = 1;
+}
+
+void World::release(int mb, int joint) {
+  for (std::size_t i = 0; i < prescribed_.size(); ++i) {
+    if (prescribed_[i].mb == mb && prescribed_[i].joint == joint) {
+      effort_(prescribed_[i].iv) = 0.0;
+      qdd_prescribed_(prescribed_[i].iv) = 0.0;
+      prescribed_.erase(prescribed_.begin() + static_cast<std::ptrdiff_t>(i));
+      prescribed_joint_[mb][joint] = 0;
+      return;
+    }
+  }
+}
+
+bool World::is_prescribed(int mb, int joint) const { return prescribed_joint_[mb][joint] != 0; }
+
+const MotionProfile* World::profile(int mb, int joint) const {
+  for (const Prescribed& p : prescribed_)
+    if (p.mb == mb && p.joint == joint) return &p.profile;
+  return nullptr;
+}
+
+void World::anchor_prescribed(double t, VecRef x) const {
+  for (const Prescribed& p : prescribed_) {
+    x(p.iq) = p.profile.position(t);
+    x(nq_ + p.iv) = p.profile.rate(t);
+  }
+}
+
+double World::joint_effort(int mb, int joint, int k) const {
+  const int c = v_off_[mb] + models_[mb]->idx_v(joint) + k;
+  return prescribed_joint_[mb][joint] ? effort_(c) : drive_(c);
+}
+
 void World::evaluate_forces(double t, ConstVecRef x) {
   t_ = t;
   q_ = x.head(nq_);
   v_ = x.tail(nv_);
+  // Prescribed coordinates: position, rate and acceleration from their profiles.
+  for (const Prescribed& p : prescribed_) {
+    q_(p.iq) = p.profile.position(t);
+    v_(p.iv) = p.profile.rate(t);
+    qdd_prescribed_(p.iv) = p.profile.acceleration(t);
+  }
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];
     Data& d = *data_[k];
-    forward_kinematics(m, d, x.segment(q_off_[k], m.nq()), x.segment(nq_ + v_off_[k], m.nv()));
+    forward_kinematics(m, d, q_.segment(q_off_[k], m.nq()), v_.segment(v_off_[k], m.nv()));
     for (auto& f : d.fext) f.setZero();
   }
   // Inputs and joint damping τ = τ_in − b·v.
   tau_ = tau_input_ - damping_.cwiseProduct(v_);
-  actuation_.setZero();
+  drive_ = tau_input_;
   for (auto& f : forces_) f->apply(*this, t, acc_);
 }
 
-void World::update(double t, ConstVecRef x) { evaluate_forces(t, x); }
-
-void World::accelerations(double t, ConstVecRef x, VecRef qdd) {
-  evaluate_forces(t, x);
+void World::solve_dynamics(VecRef qdd) {
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];
     Data& d = *data_[k];
-    aba_after_kinematics(m, d, tau_.segment(v_off_[k], m.nv()));
+    const std::vector<char>& pres = prescribed_joint_[k];
+    const bool hybrid = !prescribed_.empty() && std::find(pres.begin(), pres.end(), 1) != pres.end();
+    if (hybrid) {
+      hybrid_dynamics_after_kinematics(m, d, tau_.segment(v_off_[k], m.nv()),
+                                       qdd_prescribed_.segment(v_off_[k], m.nv()), pres.data());
+    } else {
+      aba_after_kinematics(m, d, tau_.segment(v_off_[k], m.nv()));
+    }
     qdd.segment(v_off_[k], m.nv()) = d.qdd;
   }
+  for (const Prescribed& p : prescribed_) {
+    const Model& m = *models_[p.mb];
+    effort_(p.iv) = data_[p.mb]->tau(m.idx_v(p.joint)) - tau_(p.iv);
+  }
+}
+
+// With prescribed coordinates the efforts come from the dynamics, so update() solves them too.
+void World::update(double t, ConstVecRef x) {
+  evaluate_forces(t, x);
+  if (!prescribed_.empty()) solve_dynamics(qdd_scratch_);
+}
+
+void World::accelerations(double t, ConstVecRef x, VecRef qdd) {
+  evaluate_forces(t, x);
+  solve_dynamics(qdd);
 }
 
 void World::rhs(double t, ConstVecRef x, VecRef xdot) {
   accelerations(t, x, xdot.tail(nv_));
+  // q̇ from the evaluated (q, v): the profiles' rates on prescribed coordinates.
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];
-    qdot_from_v(m, x.segment(q_off_[k], m.nq()), x.segment(nq_ + v_off_[k], m.nv()),
+    qdot_from_v(m, q_.segment(q_off_[k], m.nq()), v_.segment(v_off_[k], m.nv()),
                 xdot.segment(q_off_[k], m.nq()));
   }
 }
@@ -188,7 +262,7 @@ void World::generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F)
     for (auto& f : d.fext) f.setZero();
   }
   tau_ = tau_input_ - damping_.cwiseProduct(v_);
-  actuation_.setZero();
+  drive_ = tau_input_;
   for (auto& f : forces_) f->apply(*this, t, acc_);
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];

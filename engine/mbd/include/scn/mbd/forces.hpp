@@ -2,6 +2,8 @@
 // Force elements: uniform gravity and steel wires / springs between body points.
 #include <scn/mbd/world.hpp>
 
+#include <limits>
+
 namespace scn::mbd {
 
 /// Uniform gravity g (m/s², world axes) on every body of the world: F_i = m_i g at the
@@ -27,7 +29,8 @@ class Gravity final : public ForceElement {
 /// the force on each end is n·t along the line; hook stiffness n·EA/L0.
 /// type wire: t = max(0, ·) — a slack wire (t would be ≤ 0) exerts nothing;
 /// type spring: tension and compression.
-/// Winch: L0(t) = L0 + rate·(t − t_set). The rate is the rate of L0, i.e. of the hook:
+/// Winch: L0(t) follows a MotionProfile (piecewise constant L̈0: rate changes at once or
+/// ramped at an acceleration). The rate is the rate of L0, i.e. of the hook:
 /// rate < 0 hauls in and the hook rises at |rate| (times 1 + ε when loaded); the drum
 /// reels n·|rate| of rope (drum_rate = n·rate).
 class Wire final : public ForceElement {
@@ -39,6 +42,9 @@ class Wire final : public ForceElement {
     double damping = 0.0;     ///< c (s), ≥ 0
     int parts = 1;            ///< n ≥ 1
     double L0 = 1.0;          ///< unstretched length per part (m), > 0
+    double sheave_efficiency = 1.0;  ///< η per sheave, in (0, 1]
+    double max_line_pull = std::numeric_limits<double>::infinity();  ///< winch capacity (N), > 0
+    double max_rate = std::numeric_limits<double>::infinity();       ///< |rate of L0| capacity (m/s), > 0
   };
   /// Points are given in the user frames of their bodies (world coordinates for the ground).
   /// Throws std::invalid_argument on invalid parameters.
@@ -50,9 +56,15 @@ class Wire final : public ForceElement {
   void set_unstretched_length(double L0, double t);
   /// Sets the rate of L0 (m/s) from time t on; L0 is continuous across the change.
   void set_pay_rate(double rate, double t);
+  /// L0(t) from now on follows the profile (positions in m, rates m/s); continuous L0 is the
+  /// caller's business (a jump is a discontinuity).
+  void set_length_profile(const MotionProfile& profile);
+  const MotionProfile& length_profile() const { return L0_; }
   void set_type(Type type) { p_.type = type; }
-  double unstretched_length(double t) const { return L0_ + rate_ * (t - t_set_); }
+  double unstretched_length(double t) const { return L0_.position(t); }
+  /// Rate of L0 (m/s) at the last evaluation; pay_rate(t) at any time.
   double pay_rate() const { return rate_; }
+  double pay_rate(double t) const { return L0_.rate(t); }
   const Params& params() const { return p_; }
   BodyRef end_a() const { return a_; }  ///< body of point a (ground: multibody −1)
   BodyRef end_b() const { return b_; }
@@ -63,6 +75,11 @@ class Wire final : public ForceElement {
   double elongation() const { return elongation_; }        ///< l − L0 (m)
   double tension_per_part() const { return tension_; }     ///< t (N)
   double total_tension() const { return p_.parts * tension_; }
+  /// Pull on the lead line at the drum (N): T_total / (n·η_n), with the reeving efficiency
+  /// η_n = (1 − ηⁿ) / (n·(1 − η)) of n parts over sheaves of efficiency η (η_n = 1 for η = 1;
+  /// the hoisting case, used in both directions: the larger pull, on the safe side).
+  double line_pull() const { return total_tension() / (p_.parts * reeving_efficiency()); }
+  double reeving_efficiency() const;
   bool slack() const { return slack_; }
   /// Length between the points at the world's current kinematics (no force evaluation).
   double measure_length(const World& w) const;
@@ -73,7 +90,8 @@ class Wire final : public ForceElement {
   BodyRef a_, b_;
   Vec3 pa_, pb_;   // in the user frames
   Params p_;
-  double L0_, rate_ = 0.0, t_set_ = 0.0;
+  MotionProfile L0_;
+  double rate_ = 0.0;
   double length_ = 0.0, length_rate_ = 0.0, elongation_ = 0.0, tension_ = 0.0;
   bool slack_ = true;
 };

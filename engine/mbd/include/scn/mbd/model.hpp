@@ -69,6 +69,9 @@ struct JointSpec {
   double lower = -std::numeric_limits<double>::infinity();  ///< position limits (rad or m)
   double upper = std::numeric_limits<double>::infinity();
   double damping = 0.0;                     ///< viscous, τ = −damping·v (N·m·s/rad or N·s/m)
+  /// Drive capacities: |effort| (N·m revolute, N prismatic) and |rate| (rad/s or m/s), > 0.
+  double max_effort = std::numeric_limits<double>::infinity();
+  double max_rate = std::numeric_limits<double>::infinity();
 };
 
 struct MultibodySpec {
@@ -98,6 +101,8 @@ class Model final {
   double joint_damping(int i) const { return damping_[i]; }
   double lower_limit(int i) const { return lower_[i]; }
   double upper_limit(int i) const { return upper_[i]; }
+  double max_effort(int i) const { return max_effort_[i]; }  ///< drive capacity (N·m or N)
+  double max_rate(int i) const { return max_rate_[i]; }      ///< drive capacity (rad/s or m/s)
   const std::string& body_name(int i) const { return body_names_[i]; }
   const std::string& joint_name(int i) const { return joint_names_[i]; }
   const Shape& shape(int i) const { return shapes_[i]; }
@@ -143,7 +148,7 @@ class Model final {
   std::vector<int> parent_, idx_q_, idx_v_, nq_i_, nv_i_;
   std::vector<char> single_child_next_, tree_translation_only_;
   std::vector<JointType> type_;
-  std::vector<double> damping_, lower_, upper_, mass_;
+  std::vector<double> damping_, lower_, upper_, mass_, max_effort_, max_rate_;
   std::vector<std::string> body_names_, joint_names_;
   std::vector<Shape> shapes_;
   std::vector<Transform> X_tree_;

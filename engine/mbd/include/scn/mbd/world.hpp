@@ -9,9 +9,12 @@
 // Evaluation pipeline (World::accelerations):
 //   kinematics  (q, v)                     => poses, body velocities
 //   forces      (t, poses, velocities)     => body wrenches f_ext, joint forces τ
-//   dynamics    (f_ext, τ)                 => q̈            (ABA per multibody)
+//   dynamics    (f_ext, τ)                 => q̈            (ABA per multibody; hybrid
+//                                                               dynamics where coordinates
+//                                                               are prescribed)
 // Nothing is allocated during an evaluation.
 #include <scn/mbd/algorithms.hpp>
+#include <scn/mbd/profile.hpp>
 
 #include <memory>
 #include <string>
@@ -46,7 +49,8 @@ class ForceAccumulator final {
   void add_internal_wrench(BodyRef b, const Vec6& f);
   /// Generalized force on velocity coordinate k of a joint (N·m or N).
   void add_joint_force(int multibody, int joint, int k, double value);
-  /// The same, applied by the joint's drive: counted in World::joint_effort as well.
+  /// As add_joint_force, and reported as the joint's drive effort (World::joint_effort):
+  /// the force a servo drive applies.
   void add_actuator_force(int multibody, int joint, int k, double value);
 
  private:
@@ -125,12 +129,28 @@ class World final {
   void set_joint_input(int mb, int joint, int k, double value);
   double joint_input(int mb, int joint, int k) const;
   void clear_joint_inputs();
-  /// The effort the joint's drive applies on coordinate k at the last evaluation: the input
-  /// plus actuator forces (N·m or N). Damping, limits and other elements are not included.
-  double joint_effort(int mb, int joint, int k = 0) const {
-    const int i = v_off_[mb] + models_[mb]->idx_v(joint) + k;
-    return tau_input_(i) + actuation_(i);
-  }
+
+  // ---- prescribed coordinates (motion drives) ----
+  // A prescribed joint follows its profile exactly: at every evaluation its position and rate
+  // are taken from the profile at t (the state's entries for it are not read), q̈ is the
+  // profile's acceleration, and the dynamics solve for the effort that makes it so (hybrid
+  // dynamics). rhs() returns q̇ = profile rate and v̇ = profile acceleration for it, so the
+  // state follows too; anchor_prescribed() writes the profile's values into a state.
+  /// Prescribes a revolute or prismatic joint (one coordinate) from now on.
+  void prescribe(int mb, int joint, const MotionProfile& profile);
+  /// Frees the joint again (its coordinate is integrated from the forces).
+  void release(int mb, int joint);
+  bool is_prescribed(int mb, int joint) const;
+  /// The joint's profile, or nullptr when it is free.
+  const MotionProfile* profile(int mb, int joint) const;
+  bool any_prescribed() const { return !prescribed_.empty(); }
+  /// Writes position and rate of every prescribed coordinate at time t into x = [q; v].
+  void anchor_prescribed(double t, VecRef x) const;
+  /// Effort of the drive on coordinate k of a joint at the last evaluation (N·m or N): on a
+  /// prescribed joint the generalized force the drive must add, beyond damping, joint inputs
+  /// and element joint forces, to follow its profile (M q̈ + C − Jᵀf_ext − τ_known); on a free
+  /// joint the joint input plus the forces added with add_actuator_force (a servo drive).
+  double joint_effort(int mb, int joint, int k = 0) const;
 
   // ---- evaluation ----
   /// Kinematics and force elements at (t, x): afterwards data(), observables and every
@@ -171,6 +191,17 @@ class World final {
  private:
   friend class ForceAccumulator;
   void evaluate_forces(double t, ConstVecRef x);
+  void solve_dynamics(VecRef qdd);   // ABA or hybrid per multibody, after evaluate_forces
+  struct Prescribed {
+    int mb, joint, iq, iv;           // iq, iv: world indices
+    MotionProfile profile;
+  };
+  std::vector<Prescribed> prescribed_;
+  std::vector<std::vector<char>> prescribed_joint_;  // per multibody, per joint
+  VecX qdd_prescribed_;  ///< profile accelerations, size nv
+  VecX effort_;          ///< drive efforts, size nv
+  VecX drive_;           ///< servo drive forces of this evaluation, size nv
+  VecX qdd_scratch_;     ///< accelerations when update() solves the dynamics for the efforts
   std::vector<std::unique_ptr<Model>> models_;
   std::vector<std::unique_ptr<Data>> data_;
   std::vector<std::unique_ptr<ForceElement>> forces_;
@@ -178,12 +209,17 @@ class World final {
   int nq_ = 0, nv_ = 0;
   VecX tau_input_;   ///< joint inputs, size nv
   VecX tau_;         ///< inputs + damping + element joint forces, size nv
-  VecX actuation_;   ///< actuator forces of the last evaluation, size nv
   VecX q_, v_;       ///< last evaluated state
   VecX damping_;     ///< joint damping per velocity coordinate
   ForceAccumulator acc_;
   double t_ = 0.0;
 };
+
+inline void ForceAccumulator::add_actuator_force(int mb, int joint, int k, double value) {
+  const int c = world_->v_off_[mb] + world_->models_[mb]->idx_v(joint) + k;
+  world_->tau_(c) += value;
+  world_->drive_(c) += value;
+}
 
 inline void ForceAccumulator::add_internal_wrench(BodyRef b, const Vec6& f) {
   if (b.is_ground()) return;
