@@ -1,6 +1,12 @@
-// Actor kind `wire`: pays a wire in or out at a rate (L0 changes continuously), optionally
-// to a target unstretched length, and can switch it between wire and spring behaviour.
+// Actor kind `wire`: a winch pays a wire in or out. The unstretched length L0 follows a motion
+// profile: the rate changes at once, or ramped at `accel` at start and stop, and an action
+// with `length` comes to rest exactly there. `rate` is the hook speed (the rate of L0 per
+// part); `line_speed` the drum's (n parts: line_speed = n·rate). A lead-line pull above the
+// wire's max_line_pull stops the winch and fails the action.
+#include <cmath>
+#include <limits>
 #include <optional>
+#include <sstream>
 
 #include <scn/mbd/forces.hpp>
 #include <scn/plugin/check.hpp>
@@ -18,32 +24,61 @@ namespace d = plugin::dim;
 
 class WireBehaviour final : public ActorBehaviour {
  public:
-  WireBehaviour(mbd::Wire& wire, double rate, std::optional<mbd::Wire::Type> type, std::optional<double> length)
-      : wire_(wire), rate_(rate), type_(type), length_(length) {}
+  WireBehaviour(mbd::Wire& wire, double rate, double accel, std::optional<mbd::Wire::Type> type,
+                std::optional<double> length)
+      : wire_(wire), rate_(rate), accel_(accel), type_(type), length_(length) {}
 
  private:
   void do_begin(ActorContext& c) override {
+    const double t = c.time();
     if (type_) wire_.set_type(*type_);
-    wire_.set_pay_rate(rate_, c.time());
+    t_begin_ = t;
+    reports_.clear();
+    failed_ = false;
+    const double L0 = wire_.unstretched_length(t), v0 = wire_.pay_rate(t);
+    std::optional<double> stop = length_;
+    // A target behind the direction of the rate is already reached: hold.
+    if (stop && (rate_ < 0.0 ? L0 <= *stop : L0 >= *stop)) stop = L0;
+    wire_.set_length_profile(mbd::MotionProfile::move(t, L0, v0, rate_, accel_, stop));
     c.discontinuity();
   }
   void do_act(ActorContext&, double) override {}
-  bool do_check(ActorContext& c) override { return reached(c.time()); }
-  void do_end(ActorContext& c, bool interrupted) override {
+  bool do_check(ActorContext& c) override {
     const double t = c.time();
-    if (!interrupted && reached(t)) wire_.set_unstretched_length(*length_, t);
-    wire_.set_pay_rate(0.0, t);
+    if (failed_) return true;
+    const double cap = wire_.params().max_line_pull;
+    const double pull = wire_.line_pull();
+    if (pull > cap) {
+      reports_.push_back(DriveReport{"max_line_pull", t, pull, cap, pull, t, true});
+      wire_.set_length_profile(wire_.length_profile().stopped(t, accel_));  // the winch stops
+      failed_ = true;
+      c.discontinuity();
+      return true;
+    }
+    return length_ && t >= wire_.length_profile().rest_time();
+  }
+  void do_end(ActorContext& c, bool /*interrupted*/) override {
+    wire_.set_length_profile(wire_.length_profile().stopped(c.time(), accel_));
     c.discontinuity();
   }
-  bool reached(double t) const {
-    if (!length_) return false;
-    const double L0 = wire_.unstretched_length(t);
-    return rate_ < 0.0 ? L0 <= *length_ : L0 >= *length_;
+  std::optional<double> do_time_of(std::string_view name, double value) const override {
+    if (name != "length") return std::nullopt;
+    return wire_.length_profile().time_of(value, t_begin_);
   }
+  std::optional<double> do_end_time() const override {
+    if (!length_ && !failed_) return std::nullopt;
+    const double t = wire_.length_profile().rest_time();
+    if (!std::isfinite(t)) return std::nullopt;
+    return t;
+  }
+  std::vector<DriveReport> do_reports() const override { return reports_; }
   mbd::Wire& wire_;
-  double rate_;
+  double rate_, accel_;
   std::optional<mbd::Wire::Type> type_;
   std::optional<double> length_;
+  double t_begin_ = 0.0;
+  bool failed_ = false;
+  std::vector<DriveReport> reports_;
 };
 
 class WireKind final : public ActorKind {
@@ -53,11 +88,23 @@ class WireKind final : public ActorKind {
     check_settings("wire actor", m_.settings, s);
     if (target.kind != TargetKind::wire || target.wire == nullptr)
       throw SettingError("wire actor needs a wire target, got '" + target.name + "'");
+    const mbd::Wire::Params& p = target.wire->params();
+    if (s.has("rate") == s.has("line_speed"))
+      throw SettingError("wire actor: give either rate (hook speed) or line_speed (drum), not " +
+                         std::string(s.has("rate") ? "both" : "neither"));
+    const double rate = s.has("rate") ? s.number("rate") : s.number("line_speed") / p.parts;
+    if (std::abs(rate) > p.max_rate) {
+      std::ostringstream os;
+      os << "wire actor: hook speed " << std::abs(rate) << " m/s exceeds wire '" << target.name << "''s max_rate "
+         << p.max_rate << " m/s: lower the rate or raise the capacity";
+      throw SettingError(os.str());
+    }
     std::optional<mbd::Wire::Type> type;
     if (s.has("type")) type = s.get("type").text == "spring" ? mbd::Wire::Type::spring : mbd::Wire::Type::wire;
     std::optional<double> length;
     if (s.has("length")) length = s.number("length");
-    return std::make_unique<WireBehaviour>(*target.wire, s.number("rate"), type, length);
+    const double accel = s.has("accel") ? s.number("accel") : std::numeric_limits<double>::infinity();
+    return std::make_unique<WireBehaviour>(*target.wire, rate, accel, type, length);
   }
 
  private:

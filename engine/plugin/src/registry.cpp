@@ -66,6 +66,11 @@ class PinnedBehaviour final : public ActorBehaviour {
   void do_end(ActorContext& c, bool interrupted) override {
     guarded("end()", [&] { inner_->end(c, interrupted); });
   }
+  std::optional<double> do_time_of(std::string_view name, double value) const override {
+    return inner_->time_of(name, value);
+  }
+  std::optional<double> do_end_time() const override { return inner_->end_time(); }
+  std::vector<DriveReport> do_reports() const override { return inner_->reports(); }
   // Destroyed in reverse order: the behaviour first, then the library.
   std::shared_ptr<Library> lib_;
   std::unique_ptr<ActorBehaviour> inner_;

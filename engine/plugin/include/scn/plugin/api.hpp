@@ -35,7 +35,7 @@ namespace scn::plugin {
 
 /// Bumped whenever a type in this header changes layout or meaning. A library built against
 /// another version is refused with both numbers named.
-inline constexpr int kAbiVersion = 2;
+inline constexpr int kAbiVersion = 3;
 
 /// A user error in a setting or a target (the message names the setting and says what to do).
 class SettingError final : public std::runtime_error {
@@ -99,6 +99,17 @@ class ActorContext {
   virtual void discontinuity() = 0;
 };
 
+/// A drive's capacity exceedance or limit stop during one action, for the summary.
+struct DriveReport {
+  std::string what;       ///< "max_torque", "max_force", "max_line_pull" or "limit"
+  double time = 0.0;      ///< first time it happened (s)
+  double value = 0.0;     ///< the value then (SI: N·m, N, rad or m)
+  double capacity = 0.0;  ///< the capacity or the limit it met (SI)
+  double peak = 0.0;      ///< largest |value| while the action ran (SI)
+  double peak_time = 0.0; ///< when (s)
+  bool failed = false;    ///< the action ended because of it (the drive stopped)
+};
+
 class ActorBehaviour {
  public:
   virtual ~ActorBehaviour() = default;
@@ -106,12 +117,27 @@ class ActorBehaviour {
   void act(ActorContext& c, double dt) { do_act(c, dt); }
   [[nodiscard]] bool check(ActorContext& c) { return do_check(c); }
   void end(ActorContext& c, bool interrupted) { do_end(c, interrupted); }
+  /// After begin(): the exact time (s) at which the target's observable `name` (as in the
+  /// manifest: "angle", "position", "length") reaches `value` under this action, when the
+  /// motion is prescribed and the crossing known in closed form; nullopt otherwise (the
+  /// runtime then locates the crossing as a state event).
+  [[nodiscard]] std::optional<double> time_of(std::string_view name, double value) const {
+    return do_time_of(name, value);
+  }
+  /// After begin(): the time (s) at which check() will first return true by itself (a
+  /// `target` reached, a limit met), when known in advance; nullopt otherwise.
+  [[nodiscard]] std::optional<double> end_time() const { return do_end_time(); }
+  /// Capacity exceedances and limit stops seen so far in this action.
+  [[nodiscard]] std::vector<DriveReport> reports() const { return do_reports(); }
 
  private:
   virtual void do_begin(ActorContext&) {}
   virtual void do_act(ActorContext& c, double dt) = 0;
   virtual bool do_check(ActorContext&) { return false; }
   virtual void do_end(ActorContext&, bool /*interrupted*/) {}
+  virtual std::optional<double> do_time_of(std::string_view, double) const { return std::nullopt; }
+  virtual std::optional<double> do_end_time() const { return std::nullopt; }
+  virtual std::vector<DriveReport> do_reports() const { return {}; }
 };
 
 class ActorKind {
