@@ -1251,7 +1251,8 @@ void Resolver::joint_block(int file, const ast::Block& b, const Scope& scope, co
     // Bodies may be declared later in the file: checked after all blocks are read.
   };
   properties(diags_, file, b,
-             {"kind", "parent", "child", "axis", "origin", "origin_rpy", "child_origin", "child_rpy", "limits", "damping"},
+             {"kind", "parent", "child", "axis", "origin", "origin_rpy", "child_origin", "child_rpy", "limits", "damping",
+              "max_torque", "max_force", "max_rate"},
              "joint '" + name + "'", [&](const std::string& key, const ast::Property& p) {
                if (key == "kind") return;
                const Value v = eval(file, p.value, scope);
@@ -1286,6 +1287,20 @@ void Resolver::joint_block(int file, const ast::Block& b, const Scope& scope, co
                } else if (key == "damping") {
                  const Dimension want = j.kind == JointKind::prismatic ? d::damping : d::torque * d::time / d::angle;
                  if (expect_dim(v, want, "damping of a " + std::string(to_string(j.kind)) + " joint")) j.damping = v.si;
+               } else if (key == "max_torque" || key == "max_force") {
+                 const bool prismatic = j.kind == JointKind::prismatic;
+                 if ((key == "max_force") != prismatic) {
+                   diags_.error("L08", v.loc, key + " does not apply to a " + std::string(to_string(j.kind)) +
+                                                  " joint: use " + (prismatic ? "max_force" : "max_torque"));
+                 } else if (expect_dim(v, prismatic ? d::force : d::torque, key)) {
+                   if (v.si > 0) j.max_effort = v.si;
+                   else diags_.error("L07", v.loc, key + " must be > 0 (got " + fmt_num(v.si) + ")");
+                 }
+               } else if (key == "max_rate") {
+                 if (expect_dim(v, coord / d::time, "max_rate of a " + std::string(to_string(j.kind)) + " joint")) {
+                   if (v.si > 0) j.max_rate = v.si;
+                   else diags_.error("L07", v.loc, "max_rate must be > 0 (got " + fmt_num(v.si) + ")");
+                 }
                }
              });
   doc_.model.joints.push_back(std::move(j));
@@ -1295,7 +1310,9 @@ void Resolver::wire_block(int file, const ast::Block& b, const Scope& scope, con
   Wire w;
   w.name = name;
   w.loc = loc(file, b.names[0]);
-  properties(diags_, file, b, {"from", "to", "length", "EA", "damping", "type", "parts"}, "wire '" + name + "'",
+  properties(diags_, file, b,
+             {"from", "to", "length", "EA", "damping", "type", "parts", "sheave_efficiency", "max_line_pull", "max_rate"},
+             "wire '" + name + "'",
              [&](const std::string& key, const ast::Property& p) {
                const Value v = eval(file, p.value, scope);
                if (v.kind == Value::Kind::invalid) return;
@@ -1327,6 +1344,17 @@ void Resolver::wire_block(int file, const ast::Block& b, const Scope& scope, con
                    diags_.error("L08", v.loc, "parts must be a whole number >= 1");
                  else
                    w.parts = static_cast<int>(v.si);
+               } else if (key == "sheave_efficiency") {
+                 if (v.kind != Value::Kind::quantity || !v.dim.dimensionless() || !(v.si > 0 && v.si <= 1))
+                   diags_.error("L08", v.loc, "sheave_efficiency must be a number in (0, 1], e.g. 0.98");
+                 else
+                   w.sheave_efficiency = v.si;
+               } else if (key == "max_line_pull" || key == "max_rate") {
+                 const bool pull = key == "max_line_pull";
+                 if (expect_dim(v, pull ? d::force : d::velocity, key)) {
+                   if (!(v.si > 0)) diags_.error("L07", v.loc, key + " must be > 0 (got " + fmt_num(v.si) + ")");
+                   else (pull ? w.max_line_pull : w.max_rate) = v.si;
+                 }
                }
              });
   doc_.model.wires.push_back(std::move(w));

@@ -67,6 +67,8 @@ struct Joint {
   Vec3 axis{0, 0, 1};       // unit axis in the joint frame
   std::optional<double> lower, upper;  // coordinate limits [rad] or [m]
   double damping = 0;       // [N.m.s/rad] or [N.s/m]
+  std::optional<double> max_effort;  // drive capacity: max_torque [N.m] or max_force [N]
+  std::optional<double> max_rate;    // drive capacity [rad/s] or [m/s]
   SourceLoc loc;
   SourceLoc parent_loc, child_loc;
   // Dimension of the joint coordinate: angle for revolute, length for prismatic.
@@ -91,6 +93,9 @@ struct Wire {
   double damping = 0;   // [N.s/m]
   WireType type = WireType::wire;
   int parts = 1;        // falls of rope in the reeving
+  double sheave_efficiency = 1;        // η per sheave, (0, 1]
+  std::optional<double> max_line_pull;  // winch capacity, lead-line pull [N]
+  std::optional<double> max_rate;       // winch capacity, hook speed [m/s]
   SourceLoc loc;
   SourceLoc from_loc, to_loc;
 };
