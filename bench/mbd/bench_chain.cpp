@@ -1,7 +1,10 @@
 // ForwardDynamics/<engine>/N and one RK4 step (StepRK4/scn/N, Step/mujoco/N) of an unbranched
 // planar chain of N revolute links: 1 m, 1 kg, centre of mass at mid-link,
 // inertia diag(1e-3, 1/12, 1/12) kg·m², gravity −z. Names compare one to one in JSON output.
+// HybridDynamics/N (every other joint prescribed) against Aba/N: the same chain, the same
+// state and external forces, kinematics included in both.
 #include <scn/mbd/forces.hpp>
+#include <scn/mbd/hybrid.hpp>
 #include <scn/mbd/world.hpp>
 #include <scn/solve/integrator.hpp>
 
@@ -13,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <scn/mbd/chain.hpp>
 
@@ -127,6 +131,48 @@ void step_mujoco(benchmark::State& st) {
   }
 }
 
+struct AlgoChain {
+  scn::mbd::Model m;
+  scn::mbd::Data d;
+  Eigen::VectorXd q, v, tau, qdd;
+  std::vector<char> prescribed;
+  explicit AlgoChain(int n)
+      : m(scn::test::chain_spec(n)), d(m), q(n), v(n), tau(n), qdd(n), prescribed(static_cast<std::size_t>(n)) {
+    for (int i = 0; i < n; ++i) {
+      q(i) = 0.1 * std::sin(i);
+      v(i) = 0.2 * std::cos(i);
+      tau(i) = 0.3 * std::sin(2.0 * i);
+      qdd(i) = 0.4 * std::cos(3.0 * i);
+      prescribed[static_cast<std::size_t>(i)] = (i % 2 == 0) ? 1 : 0;
+      d.fext[static_cast<std::size_t>(i)] << 0.0, 0.0, 0.0, 0.0, 0.0, -9.81;
+    }
+  }
+};
+
+void aba_chain(benchmark::State& st) {
+  AlgoChain c(static_cast<int>(st.range(0)));
+  for (auto _ : st) {
+    scn::mbd::aba(c.m, c.d, c.q, c.v, c.tau);
+    benchmark::DoNotOptimize(c.d.qdd.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void hybrid_chain(benchmark::State& st) {
+  AlgoChain c(static_cast<int>(st.range(0)));
+  for (auto _ : st) {
+    scn::mbd::hybrid_dynamics(c.m, c.d, c.q, c.v, c.tau, c.qdd, c.prescribed.data());
+    benchmark::DoNotOptimize(c.d.qdd.data());
+    benchmark::DoNotOptimize(c.d.tau.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void hybrid_sizes(benchmark::internal::Benchmark* b) {
+  for (int n : {10, 50, 200}) b->Arg(n);
+  b->Unit(benchmark::kMicrosecond);
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   for (int n : kSizes) b->Arg(n);
   b->Unit(benchmark::kMicrosecond);
@@ -139,4 +185,6 @@ BENCHMARK(forward_dynamics_mujoco)->Name("ForwardDynamics/mujoco")->Apply(sizes)
 BENCHMARK(step_rk4_scn)->Name("StepRK4/scn")->Apply(sizes);
 BENCHMARK(step_mujoco)->Name("Step/mujoco")->Apply(sizes);
 
+BENCHMARK(aba_chain)->Name("Aba")->Apply(hybrid_sizes);
+BENCHMARK(hybrid_chain)->Name("HybridDynamics")->Apply(hybrid_sizes);
 BENCHMARK_MAIN();

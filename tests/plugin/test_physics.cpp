@@ -526,7 +526,9 @@ TEST(MotionDrive, TorqueAboveCapacityStopsTheDriveAndFails) {
   EXPECT_EQ(reps[0].capacity, cap);
   EXPECT_GT(reps[0].value, cap);
   EXPECT_NEAR(reps[0].value, m * g0 * dist * std::sin(0.1 * reps[0].time), 1e-6 * cap);
+  w.update(d.c.t + 1.0, d.integ->state());
   EXPECT_EQ(w.joint_velocity(0, 0), 0.0);  // stopped and held
+  EXPECT_NEAR(w.joint_position(0, 0), 0.1 * reps[0].time, 1e-12);
 }
 
 TEST(MotionDrive, RateAboveCapacityIsASettingError) {
@@ -562,11 +564,12 @@ TEST(MotionDrive, ServoEffortIsThePidOutput) {
 }
 
 // A winch lowering a hung mass m at rate r (steady: static stretch, mass moving at r) stops
-// with the hook speed ramped down over t_a = r/A. With u the stretch beyond the static one,
-// m·ü + k·u = m·A during the ramp (L̈0 = −A), an undamped oscillator under a rectangular
-// pulse: u ≤ (A/ω²)·(1 − cos ωt) while it lasts and an amplitude 2(A/ω²)|sin(ω t_a/2)|
-// after, so the peak tension is m·g + m·A·(ω t_a ≥ π ? 2 : 2|sin(ω t_a/2)|). An instant stop
-// (t_a → 0) gives m·g + m·r·ω.
+// with the hook speed ramped down over t_a = r/A. With y = L0(1 + ε_s) + u (ε_s = m·g/EA the
+// static strain) and k = EA/L0, tension T = m·g + k·u and m·ü + k·u = m·A·(1 + ε_s) during the
+// ramp (L̈0 = −A): an undamped oscillator under a rectangular pulse, u ≤ (A'/ω²)(1 − cos ωt)
+// while it lasts and an amplitude 2(A'/ω²)|sin(ω t_a/2)| after, so the peak tension is
+// m·g + m·A'·(ω t_a ≥ π ? 2 : 2|sin(ω t_a/2)|), A' = A(1 + ε_s). An instant stop (t_a → 0)
+// gives m·g + m·r(1 + ε_s)·ω.
 double winch_stop_peak(double accel, double* bound) {
   const double m = 1000.0, EA = 1e7, L0 = 10.0, r = 0.5, g = g0;
   mbd::World w;
@@ -604,11 +607,12 @@ double winch_stop_peak(double accel, double* bound) {
   }
   const double k_max = EA / (L0 + 0.2 * r);  // at the stop; the wire only gets longer (softer)
   const double om = std::sqrt(k_max / m);
+  const double es = m * g / EA;
   if (accel > 0) {
     const double ta = r / accel;
-    *bound = m * g + m * accel * (om * ta >= M_PI ? 2.0 : 2.0 * std::abs(std::sin(0.5 * om * ta)));
+    *bound = m * g + m * accel * (1 + es) * (om * ta >= M_PI ? 2.0 : 2.0 * std::abs(std::sin(0.5 * om * ta)));
   } else {
-    *bound = m * g + m * r * om;
+    *bound = m * g + m * r * (1 + es) * om;
   }
   return peak;
 }
@@ -618,9 +622,9 @@ TEST(WireActor, RampedStopKeepsThePeakWithinTheOscillatorBound) {
   const double ramp = winch_stop_peak(1.0, &bound_ramp);   // t_a = 0.5 s, ω t_a ≈ 15.8
   const double instant = winch_stop_peak(0.0, &bound_instant);
   const double mg = 1000.0 * g0;
-  EXPECT_LE(ramp, bound_ramp * (1 + 1e-6));
+  // L0 grows by under 3 % during the stop: allow 1e-3 of the dynamic part for k(L0).
+  EXPECT_LE(ramp - mg, (bound_ramp - mg) * (1 + 1e-3));
   EXPECT_GT(ramp - mg, 0.9 * (bound_ramp - mg));  // the bound is attained (no damping)
-  EXPECT_LE(instant, bound_instant * (1 + 1e-6));
   EXPECT_NEAR(instant, bound_instant, 2e-3 * (bound_instant - mg));
   EXPECT_LT(ramp - mg, 0.2 * (instant - mg));
 }

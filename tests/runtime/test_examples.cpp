@@ -125,12 +125,13 @@ TEST(Examples, DoublePendulumSectionFiveOne) {
   ASSERT_TRUE(r.result.ok) << r.result.error;
   const auto &a1 = action(r.result, "Actor1"), &a2 = action(r.result, "Actor2"), &a3 = action(r.result, "Actor3");
   // The paper: actor 2 ends first, then actor 1; actor 3 starts after both and turns joint 0
-  // a further 90°. At 3°/s the kinematic ends are 10 s, 15 s and 45 s.
+  // a further 90°. The motion drives turn the joints at exactly 3°/s: 30°, 45° and 135° are
+  // reached at 10 s, 15 s and 45 s.
   EXPECT_LT(a2.end, a1.end);
   EXPECT_DOUBLE_EQ(a3.start, a1.end);
-  EXPECT_NEAR(a2.end, 10.0, 0.2);
-  EXPECT_NEAR(a1.end, 15.0, 0.2);
-  EXPECT_NEAR(a3.end - a3.start, 30.0, 0.3);
+  EXPECT_NEAR(a2.end, 10.0, 1e-6);
+  EXPECT_NEAR(a1.end, 15.0, 1e-6);
+  EXPECT_NEAR(a3.end, 45.0, 1e-6);
   for (const auto& a : r.result.actions) EXPECT_EQ(a.outcome, scenario::ActionOutcome::kDone);
   // The end condition fires at the located crossing, not at the next 0.1 s poll: the last
   // sample before Actor1's end is still short of 45°, and the joint is at 45° when it ends.
@@ -152,6 +153,14 @@ TEST(Examples, TableThreeTwoLinkArm) {
   const auto &a1 = action(r.result, "A1"), &a2 = action(r.result, "A2"), &a3 = action(r.result, "A3"),
              &a4 = action(r.result, "A4"), &a5 = action(r.result, "A5"), &a6 = action(r.result, "A6");
   for (const auto& a : r.result.actions) EXPECT_EQ(a.outcome, scenario::ActionOutcome::kDone) << a.id;
+  // `scn plan`'s timeline (rates exact under motion drives): A1 5° at 0.1°/min, A2 10°,
+  // A3 5 m at 0.1 m/min after both and 1 min, A4 and A5 5° after A3 and 1 min, A6 10 m.
+  const double plan[6][2] = {{0, 3000}, {0, 6000}, {6060, 9060}, {9120, 12120}, {9120, 12120}, {12180, 18180}};
+  const runtime::ActionResult* all[6] = {&a1, &a2, &a3, &a4, &a5, &a6};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_NEAR(all[k]->start, plan[k][0], 1e-6) << all[k]->id;
+    EXPECT_NEAR(all[k]->end, plan[k][1], 1e-6) << all[k]->id;
+  }
   EXPECT_DOUBLE_EQ(a1.start, 0.0);
   EXPECT_DOUBLE_EQ(a2.start, 0.0);
   EXPECT_NEAR(a3.start, std::max(a1.end, a2.end) + m, 1e-6);  // A1 & A2, then 1 min
@@ -186,6 +195,59 @@ TEST(Examples, TableThreeTwoLinkArm) {
   EXPECT_NEAR(last_len, 20.0, 1e-6);
   ASSERT_EQ(r.result.wires.size(), 1u);
   EXPECT_LT(r.result.wires[0].max_tension, 1.1 * weight);  // a slow lift: no snatch load
+}
+
+// Reads J1's drive effort right after the drive takes over at t = 0.
+class EffortProbe final : public plugin::ActorBehaviour {
+ public:
+  EffortProbe(std::unique_ptr<plugin::ActorBehaviour> inner, mbd::World& w, plugin::Target t, double* out)
+      : inner_(std::move(inner)), w_(w), t_(t), out_(out) {}
+
+ private:
+  void do_begin(plugin::ActorContext& c) override {
+    inner_->begin(c);
+    Eigen::VectorXd x(w_.nx());
+    x << w_.q(), w_.v();
+    w_.update(c.time(), x);
+    if (out_) *out_ = w_.joint_effort(t_.multibody, t_.joint);
+  }
+  void do_act(plugin::ActorContext& c, double dt) override { inner_->act(c, dt); }
+  bool do_check(plugin::ActorContext& c) override { return inner_->check(c); }
+  void do_end(plugin::ActorContext& c, bool i) override { inner_->end(c, i); }
+  std::unique_ptr<plugin::ActorBehaviour> inner_;
+  mbd::World& w_;
+  plugin::Target t_;
+  double* out_;
+};
+
+// J1's effort at t = 0 is the static moment about J1 of the two links and the hung block
+// (J1 at 70°, J2 at −20°, so Link2 points at 50°), plus J1's damping × its rate.
+TEST(Examples, TableThreeJ1EffortIsTheStaticMoment) {
+  Shipped shipped;
+  const dsl::LoadResult loaded = load_example(shipped, "two_link_arm.scn");
+  double effort = std::nan("");
+  runtime::Factories f = shipped.factories();
+  auto inner = f.actor;
+  f.actor = [&](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
+    auto b = inner(k, w, t, s);
+    if (k == "joint" && t.name == "J1" && std::isnan(effort))
+      return std::unique_ptr<plugin::ActorBehaviour>(std::make_unique<EffortProbe>(std::move(b), w, t, &effort));
+    return b;
+  };
+  runtime::Simulation sim(loaded.doc, &loaded.sources, f);
+  runtime::RunOptions o;
+  o.until = 1.0;
+  o.output_dir = (fs::temp_directory_path() / "scn_example_effort").string();
+  ASSERT_TRUE(sim.run(o).ok);
+  ASSERT_FALSE(std::isnan(effort));
+  const double deg = M_PI / 180.0, g = 9.81;
+  const double c1 = std::cos(70 * deg), c12 = std::cos(50 * deg);
+  const double x_tip = 20 * c1 + 15 * c12;
+  const double moment = g * (20e3 * 10 * c1 + 10e3 * (20 * c1 + 7.5 * c12) + 50e3 * x_tip);
+  const double damping = 1e6 * 0.1 * deg / 60.0;  // 1 MN.m.s/rad × 0.1°/min
+  // The example's hanging position is given to 1 µm, so the wire carries the block's weight
+  // to EA/L0 · 1e-6 m ≈ 33 N, i.e. 6e-5 of the moment at the 16.5 m lever arm.
+  EXPECT_NEAR(effort, moment + damping, 1e-4 * moment) << "moment " << moment;
 }
 
 TEST(Examples, SameInputSameBytes) {

@@ -136,6 +136,7 @@ void World::prescribe(int mb, int joint, const MotionProfile& profile) {
   const JointType t = m.joint_type(joint);
   if (t != JointType::revolute && t != JointType::prismatic)
     throw std::invalid_argument("joint '" + m.joint_name(joint) + "': only revolute and prismatic joints can be prescribed");
+  efforts_current_ = false;
   for (Prescribed& p : prescribed_) {
     if (p.mb == mb && p.joint == joint) {
       p.profile = profile;
@@ -144,6 +145,7 @@ void World::prescribe(int mb, int joint, const MotionProfile& profile) {
   }
   prescribed_.push_back(Prescribed{mb, joint, q_off_[mb] + m.idx_q(joint), v_off_[mb] + m.idx_v(joint), profile});
   prescribed_joint_[mb][joint] = 1;
+  efforts_current_ = false;
 }
 
 void World::release(int mb, int joint) {
@@ -173,8 +175,12 @@ void World::anchor_prescribed(double t, VecRef x) const {
   }
 }
 
-double World::joint_effort(int mb, int joint, int k) const {
+double World::joint_effort(int mb, int joint, int k) {
   const int c = v_off_[mb] + models_[mb]->idx_v(joint) + k;
+  if (prescribed_joint_[mb][joint] && !efforts_current_) {
+    solve_dynamics(qdd_scratch_);
+    efforts_current_ = true;
+  }
   return prescribed_joint_[mb][joint] ? effort_(c) : drive_(c);
 }
 
@@ -220,15 +226,15 @@ void World::solve_dynamics(VecRef qdd) {
   }
 }
 
-// With prescribed coordinates the efforts come from the dynamics, so update() solves them too.
 void World::update(double t, ConstVecRef x) {
   evaluate_forces(t, x);
-  if (!prescribed_.empty()) solve_dynamics(qdd_scratch_);
+  efforts_current_ = false;  // joint_effort() solves the dynamics when asked
 }
 
 void World::accelerations(double t, ConstVecRef x, VecRef qdd) {
   evaluate_forces(t, x);
   solve_dynamics(qdd);
+  efforts_current_ = true;
 }
 
 void World::rhs(double t, ConstVecRef x, VecRef xdot) {
@@ -263,6 +269,7 @@ void World::generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F)
   }
   tau_ = tau_input_ - damping_.cwiseProduct(v_);
   drive_ = tau_input_;
+  efforts_current_ = false;
   for (auto& f : forces_) f->apply(*this, t, acc_);
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];

@@ -150,7 +150,8 @@ class World final {
   /// prescribed joint the generalized force the drive must add, beyond damping, joint inputs
   /// and element joint forces, to follow its profile (M q̈ + C − Jᵀf_ext − τ_known); on a free
   /// joint the joint input plus the forces added with add_actuator_force (a servo drive).
-  double joint_effort(int mb, int joint, int k = 0) const;
+  /// After update() the dynamics are solved on the first call (the efforts need them).
+  double joint_effort(int mb, int joint, int k = 0);
 
   // ---- evaluation ----
   /// Kinematics and force elements at (t, x): afterwards data(), observables and every
@@ -201,7 +202,8 @@ class World final {
   VecX qdd_prescribed_;  ///< profile accelerations, size nv
   VecX effort_;          ///< drive efforts, size nv
   VecX drive_;           ///< servo drive forces of this evaluation, size nv
-  VecX qdd_scratch_;     ///< accelerations when update() solves the dynamics for the efforts
+  VecX qdd_scratch_;     ///< accelerations when joint_effort() solves the dynamics after update()
+  bool efforts_current_ = false;
   std::vector<std::unique_ptr<Model>> models_;
   std::vector<std::unique_ptr<Data>> data_;
   std::vector<std::unique_ptr<ForceElement>> forces_;
