@@ -26,6 +26,16 @@ if(TARGET scn)
 endif()
 add_dependencies(scn_plugin_tests scn_actors scn_forces ${broken_libs})
 
+# Motion drives and winch ramps, on the static builds of the shipped actor kinds.
+scn_add_test(scn_drive_tests
+  SOURCES test_drives.cpp
+  DEPS scn_plugin scn_actors_static scn_forces_static scn_solve scn_mbd)
+target_compile_options(scn_drive_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)
+target_compile_definitions(scn_drive_tests PRIVATE
+  SCN_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugins"
+  SCN_TEST_BROKEN_DIR="${broken_dir}"
+  SCN_TEST_SUFFIX="${CMAKE_SHARED_MODULE_SUFFIX}")
+
 # The out-of-tree example against an installed scn, from a clean folder.
 if(TARGET scn)
   add_test(NAME plugin.install_and_example
