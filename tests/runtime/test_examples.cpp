@@ -197,7 +197,8 @@ TEST(Examples, TableThreeTwoLinkArm) {
   EXPECT_LT(r.result.wires[0].max_tension, 1.1 * weight);  // a slow lift: no snatch load
 }
 
-// Reads J1's drive effort right after the drive takes over at t = 0.
+// Reads J1's drive effort at t = 0 once both arm joints are driven (A1 and A2 begin in the
+// same instant, in either order).
 class EffortProbe final : public plugin::ActorBehaviour {
  public:
   EffortProbe(std::unique_ptr<plugin::ActorBehaviour> inner, mbd::World& w, plugin::Target t, double* out)
@@ -206,10 +207,13 @@ class EffortProbe final : public plugin::ActorBehaviour {
  private:
   void do_begin(plugin::ActorContext& c) override {
     inner_->begin(c);
+    const mbd::Model& m = w_.model(t_.multibody);
+    const int j1 = m.joint_index("J1"), j2 = m.joint_index("J2");
+    if (!std::isnan(*out_) || !w_.is_prescribed(t_.multibody, j1) || !w_.is_prescribed(t_.multibody, j2)) return;
     Eigen::VectorXd x(w_.nx());
     x << w_.q(), w_.v();
     w_.update(c.time(), x);
-    if (out_) *out_ = w_.joint_effort(t_.multibody, t_.joint);
+    *out_ = w_.joint_effort(t_.multibody, j1);
   }
   void do_act(plugin::ActorContext& c, double dt) override { inner_->act(c, dt); }
   bool do_check(plugin::ActorContext& c) override { return inner_->check(c); }
@@ -230,7 +234,7 @@ TEST(Examples, TableThreeJ1EffortIsTheStaticMoment) {
   auto inner = f.actor;
   f.actor = [&](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
     auto b = inner(k, w, t, s);
-    if (k == "joint" && t.name == "J1" && std::isnan(effort))
+    if (k == "joint")
       return std::unique_ptr<plugin::ActorBehaviour>(std::make_unique<EffortProbe>(std::move(b), w, t, &effort));
     return b;
   };
