@@ -160,6 +160,17 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
     return 1;
   }
   if (r.end_reason.rfind("interrupted", 0) == 0) return 128 + (g_signal.load() ? g_signal.load() : SIGINT);
+  if (r.any_action_failed()) {
+    for (const auto& a : r.actions) {
+      for (const auto& d : a.drive_reports) {
+        if (!d.failed) continue;
+        err << "scn: action " << a.id << " failed: its drive exceeded " << d.what << " at t = " << seconds_text(d.time)
+            << " s (" << std::setprecision(6) << d.value << " against " << d.capacity
+            << " SI); the drive stopped and held (see summary.json)\n";
+      }
+    }
+    return 3;
+  }
   return 0;
 }
 

@@ -11,16 +11,19 @@ ActorManifest joint_actor_manifest() {
   ActorManifest m;
   m.name = "joint";
   m.target = TargetKind::joint;
-  m.description = "drives a joint coordinate at a rate, or to a target position, through a PID controller";
+  m.description = "drives a joint coordinate at a rate, or to a target position: prescribed motion (default) or a PID servo";
   m.settings = {
       quantity("rate", d::time.pow(-1)).per_coordinate().required().describe("coordinate rate setpoint"),
+      symbol("mode", {"motion", "servo"}).describe("motion (default): the joint moves exactly at the rate and the effort is computed; servo: a PID controller follows the reference"),
+      quantity("accel", d::time.pow(-2)).per_coordinate().min(0.0)
+          .describe("motion mode: ramp the rate up at start and down at stop at this acceleration (default: at once)"),
       quantity("target", d::none).per_coordinate().describe("position to drive to at |rate| and hold; ends the action"),
       quantity("tolerance", d::none).per_coordinate().default_value(1e-3).min(0.0)
           .describe("|position − target| that ends the action"),
-      quantity("kp", d::none).default_value(1.0).min(0.0).describe("proportional gain, times M·ω²"),
-      quantity("ki", d::none).default_value(0.5).min(0.0).describe("integral gain, times M·ω³ (set 0 for a joint whose load swings on a wire: the hold torque taken at engagement carries the static load, and an integral loop can go unstable)"),
-      quantity("kd", d::none).default_value(2.0).min(0.0).describe("derivative gain, times M·ω"),
-      quantity("bandwidth", d::time.pow(-1)).default_value(10.0).min(0.0).describe("controller frequency ω"),
+      quantity("kp", d::none).default_value(1.0).min(0.0).describe("servo: proportional gain, times M·ω²"),
+      quantity("ki", d::none).default_value(0.5).min(0.0).describe("servo: integral gain, times M·ω³"),
+      quantity("kd", d::none).default_value(2.0).min(0.0).describe("servo: derivative gain, times M·ω"),
+      quantity("bandwidth", d::time.pow(-1)).default_value(10.0).min(0.0).describe("servo: controller frequency ω"),
       symbol("at_end", {"hold", "release"}).describe("hold the final position (default) or release the joint"),
   };
   m.driven_observable = "position";
@@ -34,9 +37,12 @@ ActorManifest wire_actor_manifest() {
   m.target = TargetKind::wire;
   m.description = "pays a wire in (negative rate) or out (positive) towards a length";
   m.settings = {
-      quantity("rate", d::velocity).required().describe("pay-out rate of the unstretched length"),
+      quantity("rate", d::velocity).describe("hook speed: the rate of the unstretched length (give rate or line_speed)"),
+      quantity("line_speed", d::velocity).describe("drum line speed, n parts × the hook speed (give rate or line_speed)"),
+      quantity("accel", d::velocity / d::time).min(0.0)
+          .describe("ramp the hook speed up at start and down at stop at this rate (default: at once)"),
       symbol("type", {"wire", "spring"}).describe("a wire goes slack in compression, a spring does not"),
-      quantity("length", d::length).min(0.0).describe("target unstretched length; ends the action"),
+      quantity("length", d::length).min(0.0).describe("target unstretched length; the winch stops there and the action ends"),
   };
   m.driven_observable = "length";
   m.rate_setting = "rate";

@@ -148,6 +148,8 @@ void Compiler::bodies_and_joints() {
         if (inboard->lower) js.lower = *inboard->lower;
         if (inboard->upper) js.upper = *inboard->upper;
         js.damping = inboard->damping;
+        if (inboard->max_effort) js.max_effort = *inboard->max_effort;
+        if (inboard->max_rate) js.max_rate = *inboard->max_rate;
       }
       spec.joints.push_back(js);
     }
@@ -175,6 +177,9 @@ void Compiler::wires() {
     s.params.EA = w.ea;
     s.params.parts = w.parts;
     s.params.L0 = w.length0;
+    s.params.sheave_efficiency = w.sheave_efficiency;
+    if (w.max_line_pull) s.params.max_line_pull = *w.max_line_pull;
+    if (w.max_rate) s.params.max_rate = *w.max_rate;
     // The language gives axial damping as a force per speed (N·s/m) of one part; the wire
     // model takes it as a time constant c with t_damp = c·EA·ε̇ = c·EA·l̇/L0.
     s.params.damping = w.ea > 0 ? w.damping * w.length0 / w.ea : 0.0;

@@ -145,10 +145,29 @@ void Host::rearm() {
                                          up == solve::Direction::rising ? solve::Direction::falling : solve::Direction::rising});
     }
   };
+  // An event at a known time t*: g = t − t*, rising (located exactly: g is linear in t).
+  auto add_time = [&](EventHit::Owner owner, std::int32_t index, const Condition* rel, double when) {
+    armed_.push_back(Armed{owner, index, rel, true});
+    events.push_back(solve::StateEvent{rel != nullptr ? rel->origin : std::string("drive end"),
+                                       [when](double t, solve::ConstVecRef) { return t - when; },
+                                       solve::Direction::rising});
+  };
   for (std::size_t i = 0; i < actions_.size(); ++i) {
     const Action& a = actions_[i];
     if (!a.armed) continue;
-    for (const Condition* r : a.relations) add(EventHit::Owner::kActor, static_cast<std::int32_t>(i), r, &a, false);
+    const auto ai = static_cast<std::int32_t>(i);
+    for (const Condition* r : a.relations) {
+      // A `reaches` on a coordinate the action's own drive prescribes lands at the time the
+      // profile gives in closed form, not at a located crossing.
+      if (const std::optional<double> when = exact_reach_time(a, *r); when && *when >= t_) {
+        add_time(EventHit::Owner::kActor, ai, r, *when);
+        continue;
+      }
+      add(EventHit::Owner::kActor, ai, r, &a, false);
+    }
+    // The drive's own end (a target or a limit reached, known in advance): checked there.
+    if (const std::optional<double> end = a.behaviour->end_time(); end && *end >= t_)
+      add_time(EventHit::Owner::kActor, ai, nullptr, *end);
   }
   for (std::size_t g = 0; g < guard_armed_.size(); ++g) {
     if (!guard_armed_[g]) continue;
@@ -156,6 +175,24 @@ void Host::rearm() {
   }
   for (const Condition* r : stop_relations_) add(EventHit::Owner::kStop, 0, r, nullptr, false);
   integrator_->set_events(std::move(events));
+}
+
+std::optional<double> Host::exact_reach_time(const Action& a, const Condition& r) const {
+  if (r.op != Condition::Op::reaches || r.args.size() != 2) return std::nullopt;
+  const Condition& lhs = r.args[0];
+  const Condition& rhs = r.args[1];
+  if (lhs.op != Condition::Op::observable || rhs.op != Condition::Op::constant) return std::nullopt;
+  const ObservableSpec& o = spec_.observables[static_cast<std::size_t>(lhs.observable)];
+  if (o.provider != ObservableSpec::Provider::intrinsic || o.target != a.spec->target) return std::nullopt;
+  using Q = plugin::Quantity;
+  const char* name = nullptr;
+  switch (o.quantity) {
+    case Q::joint_angle: name = "angle"; break;
+    case Q::joint_position: name = "position"; break;
+    case Q::wire_length: name = "length"; break;
+    default: return std::nullopt;
+  }
+  return a.behaviour->time_of(name, rhs.value);
 }
 
 void Host::actor_failed(ActionIndex a, const char* what, const std::exception& e) const {
@@ -226,8 +263,15 @@ void Host::actor_end(ActionIndex a, scenario::Time t, ActionOutcome o) {
   } catch (const std::exception& e) {
     actor_failed(a, "end()", e);
   }
-  results_[static_cast<std::size_t>(a)].end = t;
-  results_[static_cast<std::size_t>(a)].outcome = o;
+  ActionResult& res = results_[static_cast<std::size_t>(a)];
+  res.end = t;
+  res.outcome = o;
+  res.drive_reports = s.behaviour->reports();
+  res.failed = false;
+  for (const plugin::DriveReport& r : res.drive_reports) {
+    res.failed = res.failed || r.failed;
+    if (log_) log_(r.failed ? "drive failed" : "drive report", s.spec->id, r.time, r.what);
+  }
   outcomes_[static_cast<std::size_t>(a)] = o;
   s.armed = false;
   if (log_) log_(o == ActionOutcome::kInterrupted ? "interrupted" : "end", s.spec->id, t, scenario::to_string(o));

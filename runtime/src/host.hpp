@@ -81,6 +81,9 @@ class Host final : public scenario::ScenarioHost, public plugin::ActorContext {
                                             bool rising_only) const;
   void sync(double t);
   void rearm();
+  /// The closed-form time at which `r` (a `reaches` on the action's own prescribed coordinate)
+  /// holds, from the behaviour's time_of(); nullopt when it must be located.
+  std::optional<double> exact_reach_time(const Action& a, const scenario::Condition& r) const;
   void check_finite(double t) const;
   [[noreturn]] void actor_failed(scenario::ActionIndex a, const char* what, const std::exception& e) const;
 

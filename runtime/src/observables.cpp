@@ -1,5 +1,7 @@
 #include "observables.hpp"
 
+#include <cmath>
+
 #include "scn/plugin/registry.hpp"
 #include "scn/runtime/compile.hpp"
 
@@ -16,6 +18,11 @@ std::function<double()> bind_intrinsic(plugin::Quantity q, const plugin::Target&
     case Q::joint_rate: return [&w, mb, j] { return w.joint_velocity(mb, j); };
     case Q::joint_torque:
     case Q::joint_force: return [&w, mb, j] { return w.joint_effort(mb, j); };
+    case Q::joint_torque_utilisation: {
+      const double cap = w.model(mb).max_effort(j);
+      if (!std::isfinite(cap)) return [] { return 0.0; };
+      return [&w, mb, j, cap] { return std::abs(w.joint_effort(mb, j)) / cap; };
+    }
     case Q::wire_length: return [&w, wire] { return wire->unstretched_length(w.time()); };
     case Q::wire_span: return [wire] { return wire->length(); };
     case Q::wire_tension: return [wire] { return wire->total_tension(); };
@@ -23,6 +30,13 @@ std::function<double()> bind_intrinsic(plugin::Quantity q, const plugin::Target&
     case Q::wire_rate: return [wire] { return wire->pay_rate(); };
     case Q::wire_elongation: return [wire] { return wire->elongation(); };
     case Q::wire_slack: return [wire] { return wire->slack() ? 1.0 : 0.0; };
+    case Q::wire_line_speed: return [&w, wire] { return wire->params().parts * wire->pay_rate(w.time()); };
+    case Q::wire_line_pull: return [wire] { return wire->line_pull(); };
+    case Q::wire_line_pull_utilisation: {
+      const double cap = wire->params().max_line_pull;
+      if (!std::isfinite(cap)) return [] { return 0.0; };
+      return [wire, cap] { return wire->line_pull() / cap; };
+    }
     case Q::body_x: return [&w, b] { return w.body_position(b).x(); };
     case Q::body_y: return [&w, b] { return w.body_position(b).y(); };
     case Q::body_z: return [&w, b] { return w.body_position(b).z(); };

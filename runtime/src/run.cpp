@@ -285,12 +285,28 @@ RunResult Simulation::run(const RunOptions& o) {
   j["end_time"] = res.end_time;
   j["actions"] = J::array();
   for (const ActionResult& a : res.actions) {
-    j["actions"].push_back({{"id", a.id},
-                            {"title", a.title},
-                            {"outcome", scenario::to_string(a.outcome)},
-                            {"start", a.start >= 0 ? J(a.start) : J(nullptr)},
-                            {"end", a.end >= 0 ? J(a.end) : J(nullptr)}});
+    J ja = {{"id", a.id},
+            {"title", a.title},
+            {"outcome", scenario::to_string(a.outcome)},
+            {"start", a.start >= 0 ? J(a.start) : J(nullptr)},
+            {"end", a.end >= 0 ? J(a.end) : J(nullptr)}};
+    if (a.failed) ja["failed"] = true;
+    if (!a.drive_reports.empty()) {
+      ja["drive_reports"] = J::array();
+      for (const plugin::DriveReport& r : a.drive_reports)
+        ja["drive_reports"].push_back({{"what", r.what},
+                                       {"time", r.time},
+                                       {"value", r.value},
+                                       {"capacity", r.capacity},
+                                       {"peak", r.peak},
+                                       {"peak_time", r.peak_time},
+                                       {"failed", r.failed}});
+    }
+    j["actions"].push_back(std::move(ja));
   }
+  j["failed_actions"] = J::array();
+  for (const ActionResult& a : res.actions)
+    if (a.failed) j["failed_actions"].push_back(a.id);
   if (host.statics().solved) j["statics"] = J::parse(statics_json(host.statics(), -1, false));
   j["guards"] = J::array();
   for (const auto& [id, n] : res.guard_firings) j["guards"].push_back({{"id", id}, {"fired", n}});

@@ -12,6 +12,7 @@
 
 #include "scn/dsl/frontend.hpp"
 #include "scn/dsl/manifests.hpp"
+#include "scn/dsl/plan.hpp"
 #include "scn/plugin/export.hpp"
 #include "scn/plugin/registry.hpp"
 #include "scn/runtime/compile.hpp"
@@ -153,13 +154,21 @@ TEST(Examples, TableThreeTwoLinkArm) {
   const auto &a1 = action(r.result, "A1"), &a2 = action(r.result, "A2"), &a3 = action(r.result, "A3"),
              &a4 = action(r.result, "A4"), &a5 = action(r.result, "A5"), &a6 = action(r.result, "A6");
   for (const auto& a : r.result.actions) EXPECT_EQ(a.outcome, scenario::ActionOutcome::kDone) << a.id;
-  // `scn plan`'s timeline (rates exact under motion drives): A1 5° at 0.1°/min, A2 10°,
-  // A3 5 m at 0.1 m/min after both and 1 min, A4 and A5 5° after A3 and 1 min, A6 10 m.
-  const double plan[6][2] = {{0, 3000}, {0, 6000}, {6060, 9060}, {9120, 12120}, {9120, 12120}, {12180, 18180}};
+  // The kinematic timeline by hand (rates exact under motion drives): A1 5° at 0.1°/min,
+  // A2 10°, A3 5 m at 0.1 m/min after both and 1 min, A4 and A5 5° after A3 and 1 min, A6
+  // 10 m; and `scn plan`'s numbers (dsl::make_plan) are the same.
+  const double by_hand[6][2] = {{0, 3000}, {0, 6000}, {6060, 9060}, {9120, 12120}, {9120, 12120}, {12180, 18180}};
   const runtime::ActionResult* all[6] = {&a1, &a2, &a3, &a4, &a5, &a6};
+  Shipped shipped;
+  const dsl::Plan plan = dsl::make_plan(r.loaded.doc, shipped.manifests());
   for (int k = 0; k < 6; ++k) {
-    EXPECT_NEAR(all[k]->start, plan[k][0], 1e-6) << all[k]->id;
-    EXPECT_NEAR(all[k]->end, plan[k][1], 1e-6) << all[k]->id;
+    const dsl::PlannedAction* p = plan.find(all[k]->id);
+    ASSERT_NE(p, nullptr) << all[k]->id;
+    ASSERT_TRUE(p->start && p->end) << all[k]->id;
+    EXPECT_NEAR(*p->start, by_hand[k][0], 1e-9) << all[k]->id;
+    EXPECT_NEAR(*p->end, by_hand[k][1], 1e-9) << all[k]->id;
+    EXPECT_NEAR(all[k]->start, *p->start, 1e-6) << all[k]->id;
+    EXPECT_NEAR(all[k]->end, *p->end, 1e-6) << all[k]->id;
   }
   EXPECT_DOUBLE_EQ(a1.start, 0.0);
   EXPECT_DOUBLE_EQ(a2.start, 0.0);
@@ -238,7 +247,7 @@ TEST(Examples, TableThreeJ1EffortIsTheStaticMoment) {
       return std::unique_ptr<plugin::ActorBehaviour>(std::make_unique<EffortProbe>(std::move(b), w, t, &effort));
     return b;
   };
-  runtime::Simulation sim(loaded.doc, &loaded.sources, f);
+  runtime::Simulation sim(runtime::compile(loaded.doc, &loaded.sources, shipped.manifests()), f);
   runtime::RunOptions o;
   o.until = 1.0;
   o.output_dir = (fs::temp_directory_path() / "scn_example_effort").string();
@@ -249,9 +258,9 @@ TEST(Examples, TableThreeJ1EffortIsTheStaticMoment) {
   const double x_tip = 20 * c1 + 15 * c12;
   const double moment = g * (20e3 * 10 * c1 + 10e3 * (20 * c1 + 7.5 * c12) + 50e3 * x_tip);
   const double damping = 1e6 * 0.1 * deg / 60.0;  // 1 MN.m.s/rad × 0.1°/min
-  // The example's hanging position is given to 1 µm, so the wire carries the block's weight
-  // to EA/L0 · 1e-6 m ≈ 33 N, i.e. 6e-5 of the moment at the 16.5 m lever arm.
-  EXPECT_NEAR(effort, moment + damping, 1e-4 * moment) << "moment " << moment;
+  // The statics before the run hang the block at rest under the tip, so the wire carries
+  // the block's weight (to the statics' residual).
+  EXPECT_NEAR(effort, moment + damping, 1e-6 * moment) << "moment " << moment;
 }
 
 TEST(Examples, SameInputSameBytes) {

@@ -289,13 +289,13 @@ gravity = [0, 0, -9.80665] m/s^2
 integrator rk4 { step = 1 ms }
 body Base { fixed = true  point top = [0, 0, 10] m }
 body Arm { mass = 100 kg  shape = box(2 m, 0.1 m, 0.1 m)  com = [1, 0, 0] m }
-joint J { kind = revolute  parent = Base  child = Arm  axis = [0, -1, 0]  origin = [0, 0, 20] m }
+joint J { kind = revolute  parent = Base  child = Arm  axis = [0, -1, 0]  origin = [0, 0, 20] m  max_torque = 2 kN.m }
 body Spin { mass = 10 kg  shape = box(1 m, 0.1 m, 0.1 m)  com = [0.5, 0, 0] m }
 joint K { kind = revolute  parent = Base  child = Spin  axis = [0, 0, 1]  origin = [5, 0, 20] m  damping = 100 N.m.s/rad }
 body Lift { mass = 500 kg  shape = box(1 m, 1 m, 1 m) }
 joint P { kind = prismatic  parent = Base  child = Lift  axis = [0, 0, 1]  origin = [-5, 0, 20] m }
 body Block { mass = 2000 kg  shape = box(2 m, 2 m, 1 m)  point hook = [0, 0, 0.5] m }
-wire W { from = Base.top  to = Block.hook  length = 5 m  EA = 100 MN  parts = 2 }
+wire W { from = Base.top  to = Block.hook  length = 5 m  EA = 100 MN  parts = 2  max_line_pull = 20 kN }
 force gravity G { }
 init { Block.position = [0, 0, 4.49950967] m }
 action HoldJ { start at 0 s  do joint J rate = 0 deg/s, ki = 0  until elapsed 0.5 s }
@@ -322,6 +322,7 @@ TEST(RunSpec, EveryIntrinsicObservableReadsThePhysicalValue) {
       {"J.position", 0.0, "deg", 0.01, ""},
       {"J.rate", 0.0, "deg/s", 0.01, "rad/s"},
       {"J.torque", 100 * g * 1.0, "N.m", 1.0, "N.m"},       // m g d of the arm held horizontal
+      {"J.torque_utilisation", 100 * g / 2000, "", 1e-3, ""},  // of max_torque = 2 kN.m
       {"K.rate", 3.0, "deg/s", 0.03, "rad/s"},              // the commanded rate
       {"K.torque", 100 * spin, "N.m", 0.1, "N.m"},          // damping × rate at steady speed
       {"P.position", 0.0, "m", 1e-3, "m"},
@@ -333,6 +334,9 @@ TEST(RunSpec, EveryIntrinsicObservableReadsThePhysicalValue) {
       {"W.tension", W, "N", 20.0, "N"},
       {"W.tension_per_part", W / 2, "N", 10.0, ""},
       {"W.rate", 0.0, "m/s", 1e-12, ""},
+      {"W.line_speed", 0.0, "m/s", 1e-12, ""},
+      {"W.line_pull", W / 2, "N", 10.0, ""},                  // 2 parts, ideal sheaves
+      {"W.line_pull_utilisation", W / 2 / 20e3, "", 1e-3, ""},  // of max_line_pull = 20 kN
       {"W.slack", 0.0, "", 1e-9, "1"},
       {"Block.x", 0.0, "m", 1e-6, "m"},
       {"Block.y", 0.0, "m", 1e-6, "m"},

@@ -175,11 +175,13 @@ void World::anchor_prescribed(double t, VecRef x) const {
   }
 }
 
-double World::joint_effort(int mb, int joint, int k) {
+double World::joint_effort(int mb, int joint, int k) const {
   const int c = v_off_[mb] + models_[mb]->idx_v(joint) + k;
   if (prescribed_joint_[mb][joint] && !efforts_current_) {
-    solve_dynamics(qdd_scratch_);
-    efforts_current_ = true;
+    // The efforts of the evaluated state, solved once on demand: the state does not change.
+    auto& self = const_cast<World&>(*this);
+    self.solve_dynamics(self.qdd_scratch_);
+    self.efforts_current_ = true;
   }
   return prescribed_joint_[mb][joint] ? effort_(c) : drive_(c);
 }

@@ -61,6 +61,10 @@ struct ActionResult {
   std::string id, title;
   double start = -1, end = -1;      // [s]; −1 when it did not happen
   scenario::ActionOutcome outcome = scenario::ActionOutcome::kNotStarted;
+  /// The drive's capacity exceedances and limit stops during the action (summary.json
+  /// `actions[].drive_reports`); `failed` when one of them stopped the drive.
+  std::vector<plugin::DriveReport> drive_reports;
+  bool failed = false;
 };
 
 struct WireResult {
@@ -76,6 +80,13 @@ struct RunResult {
   std::string end_reason;           // "all actions ended", "stop condition met", …
   bool ok = true;                   // false: numerical failure or plug-in error
   std::string error;                // the message when !ok
+  /// Actions whose drive stopped at a capacity (`scn run` exits 3 when any, see
+  /// docs/language.md); the run itself went on.
+  [[nodiscard]] bool any_action_failed() const {
+    for (const ActionResult& a : actions)
+      if (a.failed) return true;
+    return false;
+  }
   double end_time = 0;
   std::vector<ActionResult> actions;
   std::vector<WireResult> wires;

@@ -151,7 +151,8 @@ class World final {
   /// and element joint forces, to follow its profile (M q̈ + C − Jᵀf_ext − τ_known); on a free
   /// joint the joint input plus the forces added with add_actuator_force (a servo drive).
   /// After update() the dynamics are solved on the first call (the efforts need them).
-  double joint_effort(int mb, int joint, int k = 0);
+  /// (A cache: logically const.)
+  double joint_effort(int mb, int joint, int k = 0) const;
 
   // ---- evaluation ----
   /// Kinematics and force elements at (t, x): afterwards data(), observables and every

@@ -7,6 +7,7 @@
 // Values are SI. Joint coordinates: rad for revolute joints, m for prismatic ones
 // (`per_coordinate` multiplies the dimension by the coordinate's). A joint's effort is the
 // generalized force its drive applies (N·m about a revolute axis, N along a prismatic one).
+// Utilisations are |value| / capacity (above 1 the capacity is exceeded).
 // A wire's `slack` is 1 while it carries no force (a spring in compression is not slack).
 #include <cstdint>
 #include <vector>
@@ -16,8 +17,9 @@
 namespace scn::plugin {
 
 enum class Quantity : std::uint8_t {
-  joint_angle, joint_position, joint_rate, joint_torque, joint_force,
+  joint_angle, joint_position, joint_rate, joint_torque, joint_force, joint_torque_utilisation,
   wire_length, wire_span, wire_tension, wire_tension_per_part, wire_rate, wire_elongation, wire_slack,
+  wire_line_speed, wire_line_pull, wire_line_pull_utilisation,
   body_x, body_y, body_z, body_roll, body_pitch, body_yaw, body_speed,
 };
 
@@ -38,6 +40,8 @@ inline const std::vector<IntrinsicObservable>& intrinsic_observables() {
       {T::joint, Q::joint_rate, {"rate", d::time.pow(-1), true, "joint coordinate rate"}},
       {T::joint, Q::joint_torque, {"torque", d::torque, false, "drive effort about a revolute axis"}},
       {T::joint, Q::joint_force, {"force", d::force, false, "drive effort along a prismatic axis"}},
+      {T::joint, Q::joint_torque_utilisation,
+       {"torque_utilisation", d::none, false, "|effort| / max_torque (or max_force); 0 without a capacity"}},
       {T::wire, Q::wire_length, {"length", d::length, false, "unstretched length of one part (winch-controlled)"}},
       {T::wire, Q::wire_span, {"span", d::length, false, "distance between the end points"}},
       {T::wire, Q::wire_tension, {"tension", d::force, false, "total axial force over all parts"}},
@@ -45,6 +49,11 @@ inline const std::vector<IntrinsicObservable>& intrinsic_observables() {
       {T::wire, Q::wire_rate, {"rate", d::velocity, false, "pay-out rate of the unstretched length"}},
       {T::wire, Q::wire_elongation, {"elongation", d::length, false, "span minus unstretched length"}},
       {T::wire, Q::wire_slack, {"slack", d::none, false, "1 while the wire carries no force, else 0"}},
+      {T::wire, Q::wire_line_speed, {"line_speed", d::velocity, false, "drum line speed, parts × rate"}},
+      {T::wire, Q::wire_line_pull,
+       {"line_pull", d::force, false, "lead-line pull at the drum, tension / (parts · reeving efficiency)"}},
+      {T::wire, Q::wire_line_pull_utilisation,
+       {"line_pull_utilisation", d::none, false, "line_pull / max_line_pull; 0 without a capacity"}},
       {T::body, Q::body_x, {"x", d::length, false, "origin position x (world)"}},
       {T::body, Q::body_y, {"y", d::length, false, "origin position y (world)"}},
       {T::body, Q::body_z, {"z", d::length, false, "origin position z (world)"}},
