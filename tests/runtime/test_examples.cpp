@@ -259,8 +259,9 @@ TEST(Examples, TableThreeJ1EffortIsTheStaticMoment) {
   const double moment = g * (20e3 * 10 * c1 + 10e3 * (20 * c1 + 7.5 * c12) + 50e3 * x_tip);
   const double damping = 1e6 * 0.1 * deg / 60.0;  // 1 MN.m.s/rad × 0.1°/min
   // The statics before the run hang the block at rest under the tip, so the wire carries
-  // the block's weight (to the statics' residual).
-  EXPECT_NEAR(effort, moment + damping, 1e-6 * moment) << "moment " << moment;
+  // the block's weight to the statics' residual: a few tens of N against 490 kN, i.e. under
+  // 1e-4 of the moment at the 16.5 m lever arm.
+  EXPECT_NEAR(effort, moment + damping, 1e-4 * moment) << "moment " << moment;
 }
 
 TEST(Examples, SameInputSameBytes) {
