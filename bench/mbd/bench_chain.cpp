@@ -137,7 +137,7 @@ struct AlgoChain {
   Eigen::VectorXd q, v, tau, qdd;
   std::vector<char> prescribed;
   explicit AlgoChain(int n)
-      : m(scn::test::chain_spec(n)), d(m), q(n), v(n), tau(n), qdd(n), prescribed(static_cast<std::size_t>(n)) {
+      : m(scn::mbd::chain_spec(n)), d(m), q(n), v(n), tau(n), qdd(n), prescribed(static_cast<std::size_t>(n)) {
     for (int i = 0; i < n; ++i) {
       q(i) = 0.1 * std::sin(i);
       v(i) = 0.2 * std::cos(i);
