@@ -1683,6 +1683,19 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
         Setting s;
         if (setting(file, p, *spec, coord, Scope{}, s)) act.settings.push_back(std::move(s));
         }
+      for (const auto& group : m->one_of) {
+        std::string names, seen;
+        int count = 0;
+        for (const auto& n : group) {
+          names += (names.empty() ? "'" : " or '") + n + "'";
+          if (given.count(n)) seen += (count++ ? " and '" : "'") + n + "'";
+        }
+        if (count == 0 && !unknown_setting)
+          diags_.error("L04", loc(file, dc->kind), "the " + act.actor_kind + " actor needs setting " + names);
+        else if (count > 1)
+          diags_.error("L04", loc(file, dc->kind), "the " + act.actor_kind + " actor takes one of " + names + ", got " + seen,
+                       "keep one of them");
+      }
       for (const auto& spec : m->settings)
         if (spec.required && !given.count(spec.name) && !unknown_setting) {
           diags_.error("L04", loc(file, dc->kind), "the " + act.actor_kind + " actor needs setting '" + spec.name + "'");

@@ -45,6 +45,7 @@ ActorManifest wire_actor_manifest() {
       quantity("length", d::length).min(0.0).describe("target unstretched length; the winch stops there and the action ends"),
   };
   m.driven_observable = "length";
+  m.one_of = {{"rate", "line_speed"}};
   m.rate_setting = "rate";
   return m;
 }

@@ -57,6 +57,8 @@ struct ActorManifest {
   std::string name;
   TargetKind target = TargetKind::none;
   std::vector<SettingSpec> settings;
+  // Groups of settings of which exactly one must be given (a wire actor's rate or line_speed).
+  std::vector<std::vector<std::string>> one_of;
   // Observables the actor's target provides while the actor exists (angle, length, tension).
   std::vector<ObservableSpec> observables;
   // The observable moved at the rate given by `rate_setting` (kinematic dry-run estimate);
