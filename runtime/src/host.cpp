@@ -288,7 +288,10 @@ bool Host::guard_holds(std::int32_t g, scenario::Time t) {
     if (log_) log_("armed", spec_.guards[gi].id, t, "");
     rearm();
   }
-  return scenario::truth(spec_.guards[gi].condition, context(nullptr, fired_relation(EventHit::Owner::kGuard, g, t, true)));
+  // The relation just located holds (crossed into truth) or fails (crossed out) exactly.
+  scenario::ConditionContext c = context(nullptr, fired_relation(EventHit::Owner::kGuard, g, t, true));
+  if (c.fired == nullptr) c.unfired = fired_relation(EventHit::Owner::kGuard, g, t, false);
+  return scenario::truth(spec_.guards[gi].condition, c);
 }
 
 void Host::guard_fired(std::int32_t g, scenario::Time t) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -410,4 +411,36 @@ TEST(RunSpec, PlannerAndRuntimeAgreeOnWhatCanStart) {
     ++compared;
   }
   EXPECT_GT(compared, 25);
+}
+
+// A guard fires when its whole condition becomes true, not when one relation of it does: a
+// body falls from z = 100 m past 90, 85 and 80 m, and never above 1000 m.
+TEST(RunSpec, GuardFiresOnTheWholeConditionNotOnOneRelation) {
+  const char* kFall = R"(
+gravity = [0, 0, -9.80665] m/s^2
+integrator rk4 { step = 1 ms }
+body B { mass = 1 t  shape = box(1 m, 1 m, 1 m) }
+force gravity G { }
+init { statics = off  B.position = [0, 0, 100] m }
+guard Never1 when B.z > 1000 m and (B.z < 90 m or B.z > 2000 m)
+guard Never2 when B.z < 80 m and B.z < 85 m and B.z > 1000 m
+guard Below90 when B.z < 90 m and (B.z > 50 m or B.z > 2000 m)
+guard NotAbove85 when not (B.z > 85 m)
+action Fall { start at 0 s  do normal  until elapsed 5 s }
+)";
+  const RunOut r = run_text("guard_whole", kFall);
+  std::map<std::string, int> fires(r.result.guard_firings.begin(), r.result.guard_firings.end());
+  EXPECT_EQ(fires["Never1"], 0);
+  EXPECT_EQ(fires["Never2"], 0);
+  EXPECT_EQ(fires["Below90"], 1);
+  EXPECT_EQ(fires["NotAbove85"], 1);
+  // Free fall: z = 100 − g t²/2 reaches 90 m at √(20/g) and 85 m at √(30/g).
+  std::map<std::string, double> when;
+  std::ifstream log(r.out / "events.jsonl");
+  for (std::string line; std::getline(log, line);) {
+    const auto j = nlohmann::json::parse(line);
+    if (j["event"] == "guard fired") when[j["who"].get<std::string>()] = j["t"].get<double>();
+  }
+  EXPECT_NEAR(when["Below90"], std::sqrt(20 / kG), 1e-6);
+  EXPECT_NEAR(when["NotAbove85"], std::sqrt(30 / kG), 1e-6);
 }

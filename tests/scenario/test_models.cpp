@@ -56,7 +56,12 @@ class ToyHost final : public ScenarioHost {
     end_[idx(a)] = t;
     outcome_[idx(a)] = o;
   }
-  bool guard_holds(std::int32_t, Time) override { return guard_level && q_[0] >= *guard_level; }
+  // At the located crossing itself the crossing decides (as the runtime's host does): up
+  // holds, down does not, whatever q0 rounds to.
+  bool guard_holds(std::int32_t, Time t) override {
+    if (guard_crossing && guard_crossing->first == t) return guard_crossing->second;
+    return guard_level && q_[0] >= *guard_level;
+  }
   void guard_fired(std::int32_t, Time t) override { guard_time = t; }
   bool stop_holds(Time) override { return false; }
   void record(Time t) override { records.push_back(t); }
@@ -82,6 +87,8 @@ class ToyHost final : public ScenarioHost {
     if (guard_level && rate_of(0) != 0.0) {
       consider(t_ + (*guard_level - q_[0]) / rate_of(0), EventHit{EventHit::Owner::kGuard, 0, rate_of(0) > 0});
     }
+    for (const EventHit& h : hits)
+      if (h.owner == EventHit::Owner::kGuard) guard_crossing = std::make_pair(t_hit, h.rising);
     for (std::size_t c = 0; c < q_.size(); ++c) q_[c] += rate_of(static_cast<int>(c)) * (t_hit - t_);
     t_ = t_hit;
     return {t_, hits};
@@ -103,6 +110,7 @@ class ToyHost final : public ScenarioHost {
   std::vector<ActionOutcome> outcome_;
   Time t_ = 0.0;
   Time guard_time = -1.0;
+  std::optional<std::pair<Time, bool>> guard_crossing;  // time and direction of the last one
 };
 
 TriggerExpr at(Time t) { return TriggerExpr{TriggerExpr::Kind::kTime, t, -1, {}}; }

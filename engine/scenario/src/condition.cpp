@@ -80,6 +80,7 @@ int rising_sense(const Condition& r, const ConditionContext& ctx) {
 
 bool truth(const Condition& c, const ConditionContext& ctx) {
   if (&c == ctx.fired) return true;
+  if (&c == ctx.unfired) return false;
   switch (c.op) {
     case Op::lt: return value(c.args[0], ctx) < value(c.args[1], ctx);
     case Op::le: return value(c.args[0], ctx) <= value(c.args[1], ctx);

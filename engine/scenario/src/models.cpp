@@ -391,22 +391,24 @@ Guard::Guard(std::int32_t index, const GuardPlan& plan, ScenarioHost& host)
 
 void Guard::delta_ext(Time e) {
   const Time t = last_time() + e;
-  bool rising = false;
-  bool falling = false;
-  for (const EventHit& h : event.values()) {
-    if (h.owner != EventHit::Owner::kGuard || h.index != index_) continue;
-    (h.rising ? rising : falling) = true;
+  // A relation of the condition crossed (either way), or the guard was armed: the whole
+  // condition decides, not the relation alone (`a and (b or c)` is not true when b is).
+  bool hit = !arm.empty();
+  for (const EventHit& h : event.values()) hit = hit || (h.owner == EventHit::Owner::kGuard && h.index == index_);
+  if (!hit) {
+    sigma_ = holding_ ? sigma_ - e : kInfinity;
+    return;
   }
+  const bool holds = host_.guard_holds(index_, t);
   if (fired_) {  // re-armed only once the condition has been false
-    if (falling) fired_ = false;
+    if (!holds) fired_ = false;
     sigma_ = kInfinity;
     return;
   }
-  if (!arm.empty() && !holding_ && host_.guard_holds(index_, t)) rising = true;
-  if (rising && !holding_) {
+  if (holds && !holding_) {
     holding_ = true;
     sigma_ = plan_.hold;
-  } else if (falling && holding_) {
+  } else if (!holds && holding_) {
     holding_ = false;
     sigma_ = kInfinity;
   } else {
@@ -454,13 +456,13 @@ void Supervisor::delta_ext(Time e) {
   }
   for (const Signal& s : guard_fired.values()) guard_fired_[static_cast<std::size_t>(s.source)] = true;
 
-  bool stop = false;
-  for (const EventHit& h : event.values()) {
-    if (h.owner == EventHit::Owner::kStop && h.rising) stop = true;
-  }
+  // A relation of the stop condition crossed: the whole condition decides.
+  bool stop_hit = false;
+  for (const EventHit& h : event.values()) stop_hit = stop_hit || h.owner == EventHit::Owner::kStop;
+  bool stop = stop_hit && plan_.has_stop && host_.stop_holds(t);
   // The stop condition is a state condition (state events above) or depends on the
   // actions' ends (`all done`): evaluate it at the start and whenever an action ends.
-  if ((!armed.empty() || !ended.empty()) && plan_.has_stop && host_.stop_holds(t)) stop = true;
+  if (!stop && (!armed.empty() || !ended.empty()) && plan_.has_stop && host_.stop_holds(t)) stop = true;
   if (stop) {
     reason_ = Reason::kStopCondition;
     sigma_ = 0.0;

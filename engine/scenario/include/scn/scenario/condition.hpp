@@ -54,6 +54,8 @@ struct ConditionContext {
   const ScenarioPlan* plan = nullptr;
   /// A relation located as just crossed into truth: it holds here whatever rounding says.
   const Condition* fired = nullptr;
+  /// A relation located as just crossed out of truth: it fails here whatever rounding says.
+  const Condition* unfired = nullptr;
 };
 
 [[nodiscard]] double value(const Condition& c, const ConditionContext& ctx);
