@@ -1,5 +1,6 @@
 #include "host.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -115,10 +116,11 @@ scenario::ConditionContext Host::context(const Action* a, const Condition* fired
   return c;
 }
 
-const Condition* Host::fired_relation(EventHit::Owner owner, std::int32_t index, double t, bool rising_only) const {
-  if (last_hit_ && last_hit_time_ == t && last_hit_->owner == owner && last_hit_->index == index &&
-      (!rising_only || last_hit_->becomes_true))
-    return last_hit_->relation;
+const Condition* Host::fired_relation(EventHit::Owner owner, std::int32_t index, double t, bool becomes_true) const {
+  // The scenario's time of the hit may differ from the integrator's by rounding (t0 + (t − t0)).
+  if (std::abs(last_hit_time_ - t) > 1e-12 * std::max(1.0, std::abs(t))) return nullptr;
+  for (const Armed& h : last_hits_)
+    if (h.owner == owner && h.index == index && h.becomes_true == becomes_true) return h.relation;
   return nullptr;
 }
 
@@ -251,7 +253,7 @@ bool Host::actor_check(ActionIndex a, scenario::Time t) {
   } catch (const std::exception& e) {
     actor_failed(a, "check()", e);
   }
-  const Condition* fired = fired_relation(EventHit::Owner::kActor, a, t, false);
+  const Condition* fired = fired_relation(EventHit::Owner::kActor, a, t, true);
   return done || (s.spec->until && scenario::truth(*s.spec->until, context(&s, fired)));
 }
 
@@ -290,7 +292,7 @@ bool Host::guard_holds(std::int32_t g, scenario::Time t) {
   }
   // The relation just located holds (crossed into truth) or fails (crossed out) exactly.
   scenario::ConditionContext c = context(nullptr, fired_relation(EventHit::Owner::kGuard, g, t, true));
-  if (c.fired == nullptr) c.unfired = fired_relation(EventHit::Owner::kGuard, g, t, false);
+  c.unfired = fired_relation(EventHit::Owner::kGuard, g, t, false);
   return scenario::truth(spec_.guards[gi].condition, c);
 }
 
@@ -303,7 +305,7 @@ void Host::guard_fired(std::int32_t g, scenario::Time t) {
 bool Host::stop_holds(scenario::Time t) {
   if (!spec_.stop) return false;
   sync(t);
-  return scenario::truth(*spec_.stop, context(nullptr, fired_relation(EventHit::Owner::kStop, 0, t, false)));
+  return scenario::truth(*spec_.stop, context(nullptr, fired_relation(EventHit::Owner::kStop, 0, t, true)));
 }
 
 void Host::check_finite(double t) const {
@@ -363,12 +365,12 @@ scenario::AdvanceOutcome Host::advance(scenario::Time t_end) {
   check_finite(r.t);
   sync(r.t);
   scenario::AdvanceOutcome out{r.t, {}};
-  last_hit_.reset();
-  if (r.event_fired()) {
-    const Armed& a = armed_[static_cast<std::size_t>(r.event)];
+  last_hits_.clear();
+  last_hit_time_ = r.t;
+  for (const int k : r.events) {  // every crossing located at r.t
+    const Armed& a = armed_[static_cast<std::size_t>(k)];
     out.hits.push_back(EventHit{a.owner, a.index, a.becomes_true});
-    last_hit_ = a;
-    last_hit_time_ = r.t;
+    last_hits_.push_back(a);
   }
   return out;
 }

@@ -77,8 +77,10 @@ class Host final : public scenario::ScenarioHost, public plugin::ActorContext {
 
   void create_behaviours();
   scenario::ConditionContext context(const Action* a, const scenario::Condition* fired) const;
+  /// The relation of (owner, index) located at t as crossing into truth (becomes_true) or
+  /// out of it, or null.
   const scenario::Condition* fired_relation(scenario::EventHit::Owner owner, std::int32_t index, double t,
-                                            bool rising_only) const;
+                                            bool becomes_true) const;
   void sync(double t);
   void rearm();
   /// The closed-form time at which `r` (a `reaches` on the action's own prescribed coordinate)
@@ -102,7 +104,7 @@ class Host final : public scenario::ScenarioHost, public plugin::ActorContext {
   std::vector<bool> guard_armed_;
   std::vector<int> guard_fires_;
   std::vector<Armed> armed_;
-  std::optional<Armed> last_hit_;  // the event that stopped the last advance
+  std::vector<Armed> last_hits_;  // the events that stopped the last advance (all at one time)
   double last_hit_time_ = -1;
   double t_ = 0.0;
   bool pending_discontinuity_ = false;

@@ -127,11 +127,13 @@ AdvanceResult FixedStep::do_advance(double t_out) {
     }
     int fired = -1;
     double t_event = t_;
+    std::vector<std::pair<int, double>> crossed;  // (event, located time)
     for (int i = 0; i < num_events(); ++i) {
       gnew_[i] = eval_event(i, t_, x_);
       if (!crosses(gprev_[i], gnew_[i], event(i).direction)) continue;
       step_derivatives();
       const double te = locate(i, t0_, gprev_[i], t_, gnew_[i]);
+      crossed.emplace_back(i, te);
       if (fired < 0 || te < t_event) { fired = i; t_event = te; }
     }
     if (fired < 0) {
@@ -148,10 +150,18 @@ AdvanceResult FixedStep::do_advance(double t_out) {
     t_ = t_event;
     if (h_event > 0.0) step_accepted(t0_, t_);
     for (int i = 0; i < num_events(); ++i) gprev_[i] = eval_event(i, t_, x_);
+    // Crossings located within the tolerance of the first happen together (two guards on
+    // one observable, eight hoists stopping at once): all are reported, none is seen later.
+    AdvanceResult r{t_, fired, {fired}};
     gprev_[fired] = 0.0;
-    return {t_, fired};
+    for (const auto& [i, te] : crossed)
+      if (i != fired && te - t_event <= opt_.event_tol) {
+        r.events.push_back(i);
+        gprev_[i] = 0.0;
+      }
+    return r;
   }
-  return {t_, -1};
+  return {t_, -1, {}};
 }
 
 // ---- explicit Euler ----

@@ -50,7 +50,7 @@ AdvanceResult Integrator::advance(double t_out) {
     s << name_ << ": cannot advance backwards from t = " << t_ << " to " << t_out;
     throw IntegratorError(s.str());
   }
-  if (t_out == t_) return {t_, -1};
+  if (t_out == t_) return {t_, -1, {}};
   return do_advance(t_out);
 }
 

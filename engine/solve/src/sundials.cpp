@@ -174,10 +174,15 @@ AdvanceResult SundialsIntegrator::do_advance(double t_out) {
     step_accepted(t_step0_, t_);
     const bool root = (flag == CV_ROOT_RETURN) || (flag == ARK_ROOT_RETURN);
     if (root) {
+      AdvanceResult r{t_, -1, {}};
       for (int i = 0; i < num_events(); ++i)
-        if (found_[i] != 0) return {t_, i};
+        if (found_[i] != 0) r.events.push_back(i);
+      if (!r.events.empty()) {
+        r.event = r.events.front();
+        return r;
+      }
     }
-    if (t_ >= t_out) return {t_, -1};
+    if (t_ >= t_out) return {t_, -1, {}};
   }
 }
 

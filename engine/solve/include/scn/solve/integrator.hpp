@@ -61,6 +61,9 @@ struct StateEvent {
 struct AdvanceResult {
   double t = 0.0;
   int event = -1;            ///< index of the event that stopped the integration, −1 if none
+  /// Every event located at t (the first is `event`): crossings that coincide within the
+  /// location tolerance are reported together, none is lost.
+  std::vector<int> events;
   bool event_fired() const { return event >= 0; }
 };
 
