@@ -3,6 +3,7 @@
 set(scn_marine_sources
   register.cpp
   catenary.cpp
+  lumped_line.cpp
   mooring.cpp
   wind.cpp
   hydrostatic.cpp
