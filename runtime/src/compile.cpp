@@ -211,6 +211,7 @@ void Compiler::modules() {
     s.target_kind = fm.target.empty() ? plugin::TargetKind::none : kind_of(fm.target);
     s.settings = settings(fm.settings);
     s.origin = where(fm.loc);
+    if (const plugin::ForceModuleManifest* m = manifests_.force(fm.kind)) s.observables = m->observables;
     spec_.modules.push_back(std::move(s));
   }
 }

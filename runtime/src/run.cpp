@@ -10,6 +10,7 @@
 #include "scn/runtime/interrupt.hpp"
 #include "scn/io/files.hpp"
 #include "scn/io/timeseries.hpp"
+#include "scn/plugin/registry.hpp"
 #include "scn/runtime/simulation.hpp"
 
 namespace scn::runtime {
@@ -72,6 +73,29 @@ std::vector<Channel> channels(Host& host, const std::function<double(std::size_t
   for (const auto& [name, wire] : p.wires) {
     const plugin::Target& t = p.entities.at(name);
     for (Q q : {Q::wire_length, Q::wire_span, Q::wire_tension, Q::wire_slack}) add(t, q, plugin::dim::none);
+  }
+  // Force-module observables from their manifests: `<target>.<name>` summed over the modules on
+  // the target that declare it (as conditions read it), `<instance>.<name>` for a module
+  // without a target (M1.fairlead_tension).
+  const std::vector<ModuleSpec>& modules = host.spec().modules;
+  for (const ModuleSpec& m : modules) {
+    for (const plugin::ObservableSpec& o : m.observables) {
+      if (o.per_coordinate) continue;
+      const std::string column = (m.target.empty() ? m.name : m.target) + "." + o.name;
+      if (std::any_of(out.begin(), out.end(), [&](const Channel& c) { return c.column.name == column; })) continue;
+      std::vector<const mbd::ForceElement*> elements;
+      for (const ModuleSpec& n : modules) {
+        const bool same = m.target.empty() ? &n == &m : n.target == m.target;
+        const bool declares = std::any_of(n.observables.begin(), n.observables.end(),
+                                          [&](const plugin::ObservableSpec& d) { return d.name == o.name; });
+        if (same && declares) elements.push_back(&w.force(p.modules.at(n.name)));
+      }
+      out.push_back({{column, unit_name(o.dimension), false}, [elements, name = o.name] {
+                       double sum = 0.0;
+                       for (const mbd::ForceElement* e : elements) sum += plugin::observable(*e, name).value_or(0.0);
+                       return sum;
+                     }});
+    }
   }
   for (const env::WaveProbe& probe : host.spec().sea.probes) {  // the incident waves at each probe
     const plugin::Sea& sea = p.environment.sea;

@@ -69,6 +69,7 @@ struct ModuleSpec {
   plugin::TargetKind target_kind = plugin::TargetKind::none;
   SettingsSpec settings;
   Origin origin;
+  std::vector<plugin::ObservableSpec> observables;  ///< the kind's, from its manifest: recorded as columns
 };
 
 /// An observable a condition names, and who provides it.
