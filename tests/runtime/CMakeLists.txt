@@ -10,3 +10,7 @@ scn_add_test(test_run_spec SOURCES test_run_spec.cpp
 # The statics before the dynamics, with the shipped plug-ins.
 scn_add_test(test_runtime_statics SOURCES test_statics.cpp
   DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static nlohmann_json::nlohmann_json)
+# examples/moored_barge_wind.scn with the marine plug-in: wind force and offset by hand.
+scn_add_test(test_marine_example SOURCES test_marine_example.cpp
+  DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static scn_marine_static)
+target_include_directories(test_marine_example PRIVATE ${PROJECT_SOURCE_DIR}/plugins/marine)

@@ -1,0 +1,132 @@
+// examples/moored_barge_wind.scn end to end with the shipped plug-ins: the recorded wind force
+// against ½ ρ Cs A U² with the ISO 19901-1 (NPD) profile on the freeboard by hand, and the mean
+// offset against that force over the mooring's horizontal stiffness (issue: within 2 %).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "catenary.hpp"
+#include "scn/dsl/frontend.hpp"
+#include "scn/dsl/manifests.hpp"
+#include "scn/plugin/export.hpp"
+#include "scn/plugin/registry.hpp"
+#include "scn/runtime/compile.hpp"
+#include "scn/runtime/simulation.hpp"
+
+SCN_PLUGIN_DECLARE_STATIC(scn_actors);
+SCN_PLUGIN_DECLARE_STATIC(scn_forces);
+SCN_PLUGIN_DECLARE_STATIC(scn_marine);
+
+using namespace scn;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Shipped {
+  plugin::Registry registry;
+  Shipped() {
+    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
+    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
+    registry.add_static("scn_marine", SCN_PLUGIN_STATIC_ENTRY(scn_marine));
+  }
+  dsl::ManifestRegistry manifests() const {
+    dsl::ManifestRegistry m;
+    for (const auto& a : registry.actors()) m.add_actor(*a.manifest);
+    for (const auto& f : registry.forces()) m.add_force(*f.manifest);
+    return m;
+  }
+  runtime::Factories factories() const {
+    runtime::Factories f;
+    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
+      return registry.create_actor(k, w, t, s);
+    };
+    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
+                     const plugin::Settings& s, const plugin::Environment& e) { return registry.create_force(k, w, n, t, s, e); };
+    return f;
+  }
+};
+
+std::string source_dir() {
+  const char* d = std::getenv("SCN_SOURCE_DIR");
+  return d ? d : ".";
+}
+
+// The last row of timeseries.csv by column name.
+std::map<std::string, double> last_row(const fs::path& file) {
+  std::ifstream f(file);
+  std::string header, line, last;
+  std::getline(f, header);
+  while (std::getline(f, line))
+    if (!line.empty()) last = line;
+  std::map<std::string, double> out;
+  std::stringstream hs(header), ls(last);
+  for (std::string h, v; std::getline(hs, h, ',') && std::getline(ls, v, ',');) out[h] = std::atof(v.c_str());
+  return out;
+}
+
+// ISO 19901-1 mean wind at height z (m) for the 1-hour mean U0 at 10 m, averaged over t (s).
+double npd_speed(double U0, double z, double t) {
+  const double C = 5.73e-2 * std::sqrt(1.0 + 0.148 * U0);
+  const double Iu = 0.06 * (1.0 + 0.043 * U0) * std::pow(z / 10.0, -0.22);
+  return U0 * (1.0 + C * std::log(z / 10.0)) * (1.0 - 0.41 * Iu * std::log(t / 3600.0));
+}
+
+TEST(MooredBargeExample, OffsetIsWindForceOverMooringStiffness) {
+  Shipped shipped;
+  const dsl::ManifestRegistry manifests = shipped.manifests();
+  dsl::LoadOptions lo;
+  lo.stdlib_dir = source_dir() + "/stdlib";
+  lo.manifests = &manifests;
+  dsl::LoadResult loaded = dsl::load_file(source_dir() + "/examples/moored_barge_wind.scn", lo);
+  ASSERT_EQ(loaded.diagnostics.error_count(), 0u);
+  runtime::Simulation sim(runtime::compile(loaded.doc, &loaded.sources, manifests), shipped.factories());
+  runtime::RunOptions o;
+  o.record_interval = 10.0;
+  const fs::path out = fs::temp_directory_path() / "scn_example_moored_barge_wind";
+  o.output_dir = out.string();
+  sim.run(o);
+  auto row = last_row(out / "timeseries.csv");
+  for (const char* c : {"Barge.x", "Barge.y", "Barge.z", "Barge.wind_force", "M1.fairlead_tension", "M1.laid_length"})
+    ASSERT_TRUE(row.count(c)) << "no column " << c;
+
+  // Wind by hand: the freeboard box above the waterline, 30° off the bow, at rest.
+  const double heading = 30.0 * std::numbers::pi / 180.0;
+  const double freeboard = 4.0 + row["Barge.z"];  // box 8 m high about the body origin
+  const double area = (std::cos(heading) * 30.0 + std::sin(heading) * 100.0) * freeboard;
+  const double U = npd_speed(20.0, freeboard / 2.0, 60.0);
+  const double F = 0.5 * 1.225 * 1.0 * area * U * U;
+  EXPECT_NEAR(row["Barge.wind_force"] / F, 1.0, 0.01) << "recorded " << row["Barge.wind_force"] << " N, hand " << F;
+
+  // The mooring's horizontal stiffness at the initial position: per line
+  // K = ∂H/∂X n nᵀ + (H/X)(I − n nᵀ), n the horizontal direction from fairlead to anchor.
+  const marine::CatenaryLine chain{600.0, 1000.0, 5e8, true, 0.0};
+  const double fl[4][2] = {{50, 15}, {-50, 15}, {-50, -15}, {50, -15}};
+  const double an[4][2] = {{445.98, 410.98}, {-445.98, 410.98}, {-445.98, -410.98}, {445.98, -410.98}};
+  Eigen::Matrix2d K = Eigen::Matrix2d::Zero();
+  const double Z = 100.0 + row["Barge.z"] + 1.0;  // fairleads 1 m above the body origin
+  for (int i = 0; i < 4; ++i) {
+    Eigen::Vector2d r(an[i][0] - fl[i][0], an[i][1] - fl[i][1]);
+    const double X = r.norm();
+    const Eigen::Vector2d n = r / X;
+    const marine::CatenarySolution s = marine::solve_catenary(chain, X, Z);
+    const double kHX = marine::catenary_stiffness(chain, s)[0];
+    K += kHX * n * n.transpose() + (s.H / X) * (Eigen::Matrix2d::Identity() - n * n.transpose());
+  }
+  const Eigen::Vector2d offset_ref = K.inverse() * (F * Eigen::Vector2d(std::cos(heading), std::sin(heading)));
+  const Eigen::Vector2d offset(row["Barge.x"], row["Barge.y"]);
+  EXPECT_LT((offset - offset_ref).norm() / offset_ref.norm(), 0.02)
+      << "offset (" << offset.x() << ", " << offset.y() << ") m, F/K (" << offset_ref.x() << ", " << offset_ref.y() << ") m";
+  RecordProperty("offset_over_reference", std::to_string(offset.norm() / offset_ref.norm()));
+  // the line anchored upwind (M3, at −x −y) is pulled tighter than the one downwind (M1)
+  EXPECT_GT(row["M3.fairlead_tension"], row["M1.fairlead_tension"]);
+  EXPECT_LT(row["M3.laid_length"], row["M1.laid_length"]);
+}
+
+}  // namespace
