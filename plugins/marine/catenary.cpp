@@ -187,6 +187,16 @@ CatenarySolution solve_catenary(const CatenaryLine& line_in, double X, double Z,
       warm->regime != CatenarySolution::Regime::slack_vertical) {
     H = warm->H;
     V = warm->V;
+    const auto& J = warm->flexibility;
+    const double det = J[0] * J[3] - J[1] * J[2];
+    if (std::abs(det) > 0.0 && std::isfinite(det)) {  // predict along the previous flexibility
+      const double dX = X - warm->X, dZ = Z - warm->Z;
+      const double Hp = H + (J[3] * dX - J[1] * dZ) / det, Vp = V + (-J[2] * dX + J[0] * dZ) / det;
+      if (Hp > 0.5 * H && (!line.seabed || Vp >= 0.0)) {
+        H = Hp;
+        V = Vp;
+      }
+    }
     e = evaluate(line, H, V);
     if (residual(e) > 1e-3 * L) {  // far from the previous solution: take the better start
       double Hc = 0, Vc = 0;
@@ -246,6 +256,9 @@ CatenarySolution solve_catenary(const CatenaryLine& line_in, double X, double Z,
   s.iterations = it;
   if (ok) {
     s.converged = true;
+    s.X = X;
+    s.Z = Z;
+    s.flexibility = {e.J[0], e.J[1], e.J[2], e.J[3]};
     return finish(line, H, V, s);
   }
 

@@ -50,6 +50,8 @@ struct CatenarySolution {
   int iterations = 0;      ///< Newton iterations of the last solve
   bool converged = false;
   bool fallback = false;   ///< the bisection fallback was used
+  double X = 0, Z = 0;     ///< the geometry solved for (m)
+  std::array<double, 4> flexibility{};  ///< ∂(X, Z)/∂(H, V) near the solution (Newton), for the next warm start
   /// Fairlead tension √(H² + V²) (N).
   [[nodiscard]] double tension() const;
   /// Angle of the line above the horizontal at the anchor (rad), 0 when it leaves tangent to the seabed.
@@ -68,7 +70,8 @@ std::array<double, 2> catenary_geometry(const CatenaryLine& line, double H, doub
 std::array<double, 4> catenary_flexibility(const CatenaryLine& line, double H, double V);
 
 /// Solves for the fairlead tensions at span X ≥ 0 and height Z. `warm` (a previous solution of
-/// the same line, or null) is the starting point. Never throws for valid line data; returns
+/// the same line, or null) is the starting point: one Newton step from it with its stored
+/// flexibility, (H, V) += flexibility⁻¹ (X − X_warm, Z − Z_warm), before the first evaluation. Never throws for valid line data; returns
 /// converged = false (with the best estimate) if neither method meets the tolerance.
 CatenarySolution solve_catenary(const CatenaryLine& line, double X, double Z, const CatenarySolution* warm = nullptr,
                                 const CatenaryOptions& options = {});
