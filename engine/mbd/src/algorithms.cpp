@@ -46,7 +46,17 @@ inline void invert_block(const Mat6& D, int n, Mat6& out) {
   switch (n) {
     case 2: out.topLeftCorner<2, 2>() = D.topLeftCorner<2, 2>().inverse(); break;
     case 3: out.topLeftCorner<3, 3>() = D.topLeftCorner<3, 3>().inverse(); break;
-    case 6: out = D.ldlt().solve(Mat6::Identity()); break;
+    case 6: {  // by 3×3 blocks and the Schur complement S = C − Bᵀ A⁻¹ B (all fixed-size)
+      const Mat3 Ai = D.topLeftCorner<3, 3>().inverse();
+      const Mat3 AiB = Ai * D.topRightCorner<3, 3>();
+      const Mat3 Si = (D.bottomRightCorner<3, 3>() - D.bottomLeftCorner<3, 3>() * AiB).inverse();
+      const Mat3 AiBSi = AiB * Si;
+      out.topLeftCorner<3, 3>() = Ai + AiBSi * AiB.transpose();
+      out.topRightCorner<3, 3>() = -AiBSi;
+      out.bottomLeftCorner<3, 3>() = -AiBSi.transpose();
+      out.bottomRightCorner<3, 3>() = Si;
+      break;
+    }
     default: break;
   }
 }
