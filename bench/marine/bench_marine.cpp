@@ -5,6 +5,8 @@
 //   BM_MooredBody8Lines  a 10 000 t box on 8 chain lines, free in 6 DOF, RK4 at 10 ms, with a
 //                     linear heave/roll/pitch restoring in place of hydrostatics and linear
 //                     damping; counter realtime_factor = simulated time / wall time.
+//   BM_MooredBody8LumpedLines  the same with `model = lumped`, 20 segments per line (115 kg/m,
+//                     d = 0.14 m: about the same submerged weight).
 // Run: build/release/bench/marine/scn_bench_marine
 #include <benchmark/benchmark.h>
 
@@ -84,7 +86,7 @@ plugin::Settings::Value num(double v) {
   return x;
 }
 
-void BM_MooredBody8Lines(benchmark::State& state) {
+void moored_body(benchmark::State& state, int segments) {
   plugin::Registry reg;
   reg.add_static("scn_marine", SCN_PLUGIN_STATIC_ENTRY(scn_marine));
   reg.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
@@ -121,8 +123,18 @@ void BM_MooredBody8Lines(benchmark::State& state) {
     a.vector = {fl.x() + 560.0 * std::cos(az), fl.y() + 560.0 * std::sin(az), -100.0};
     s.set("anchor", a);
     s.set("length", num(600.0));
-    s.set("weight", num(1000.0));
     s.set("EA", num(5e8));
+    if (segments > 0) {
+      s.set("mass_per_length", num(115.0));
+      s.set("diameter", num(0.14));
+      plugin::Settings::Value model;
+      model.kind = plugin::ValueKind::symbol;
+      model.text = "lumped";
+      s.set("model", model);
+      s.set("segments", num(segments));
+    } else {
+      s.set("weight", num(1000.0));
+    }
     w.add_force(reg.create_force("mooring", w, "M" + std::to_string(i), {}, s, env));
     F0 += marine::solve_catenary(kChain, 560.0, 100.0).V;
   }
@@ -160,7 +172,10 @@ void BM_MooredBody8Lines(benchmark::State& state) {
   state.counters["steps_per_s"] = benchmark::Counter(horizon / o.step * static_cast<double>(state.iterations()),
                                                      benchmark::Counter::kIsRate);
 }
+void BM_MooredBody8Lines(benchmark::State& state) { moored_body(state, 0); }
 BENCHMARK(BM_MooredBody8Lines)->Unit(benchmark::kMillisecond);
+void BM_MooredBody8LumpedLines(benchmark::State& state) { moored_body(state, 20); }
+BENCHMARK(BM_MooredBody8LumpedLines)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
