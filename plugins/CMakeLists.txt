@@ -6,7 +6,7 @@ scn_add_plugin(scn_actors STATIC
   DEPS scn_shipped_manifests
   OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/plugins)
 scn_add_plugin(scn_forces STATIC
-  SOURCES forces/register.cpp forces/gravity.cpp forces/damper.cpp forces/contact.cpp forces/spring_damper.cpp
+  SOURCES forces/register.cpp forces/gravity.cpp forces/damper.cpp forces/contact.cpp forces/spring_damper.cpp forces/support.cpp
   DEPS scn_shipped_manifests
   OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/plugins)
 foreach(t scn_actors scn_forces scn_actors_static scn_forces_static)

@@ -613,6 +613,30 @@ std::optional<Expr> Resolver::cond_ref(int file, const ast::Ref& r, const Scope&
                  near.empty() ? std::string() : "did you mean '" + entity + "." + near + "'?");
     return std::nullopt;
   }
+  if (ent.kind == EntityKind::force) {  // a force module's own value: S1.load
+    std::vector<std::string> names;
+    for (const ForceModule& f : doc_.model.forces) {
+      const plugin::ForceModuleManifest* m = f.name == entity ? manifests_.force(f.kind) : nullptr;
+      if (m == nullptr) continue;
+      for (const auto& o : m->observables) {
+        names.push_back(o.name);
+        if (o.name != rest || o.per_coordinate) continue;
+        e.op = Expr::Op::observable;
+        e.target = entity;
+        e.observable = rest;
+        e.dim = o.dimension;
+        return e;
+      }
+    }
+    const std::string near = nearest_name(rest, names);
+    diags_.error("L02", e.loc,
+                 names.empty() ? "force module '" + entity + "' reports no observable"
+                 : rest.empty() ? "'" + entity + "' is a force module: name one of its observables"
+                                : "unknown observable '" + rest + "' of force module '" + entity + "'",
+                 !near.empty() ? "did you mean '" + entity + "." + near + "'?"
+                 : names.empty() ? std::string() : "e.g. '" + entity + "." + names.front() + "'");
+    return std::nullopt;
+  }
   TargetKind tk = TargetKind::none;
   Dimension coord = d::none;
   switch (ent.kind) {

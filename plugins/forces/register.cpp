@@ -1,4 +1,4 @@
-// Entry point of the force-module plug-in: gravity, damper, contact, spring_damper.
+// Entry point of the force-module plug-in: gravity, damper, contact, spring_damper, support.
 #include <scn/plugin/export.hpp>
 
 #include "modules.hpp"
@@ -8,4 +8,5 @@ SCN_PLUGIN_REGISTER(registrar) {
   registrar.add_force(scn::plugins::make_damper_module());
   registrar.add_force(scn::plugins::make_contact_module());
   registrar.add_force(scn::plugins::make_spring_damper_module());
+  registrar.add_force(scn::plugins::make_support_module());
 }

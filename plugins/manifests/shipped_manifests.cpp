@@ -110,6 +110,39 @@ ForceModuleManifest contact_module_manifest() {
   return m;
 }
 
+ForceModuleManifest support_module_manifest() {
+  ForceModuleManifest m;
+  m.name = "support";
+  m.target = TargetKind::body;
+  m.description = "a body's box (or cylinder ends) resting on the ground or a body's top face: pressure and "
+                  "Coulomb friction over a grid of points, optionally within a support pad";
+  m.settings = {
+      reference("with").required().describe("'ground' (z = 0), or the support body (the top face of its box)"),
+      quantity("stiffness", d::stiffness / d::length.pow(2)).required().min(0.0)
+          .describe("k'': contact pressure per depth (N/m^3)"),
+      quantity("damping", d::damping / d::length.pow(2)).default_value(0.0).min(0.0)
+          .describe("c'': contact pressure per depth rate (N.s/m^3)"),
+      quantity("friction", d::none).default_value(0.3).min(0.0).describe("Coulomb coefficient mu"),
+      quantity("slip_velocity", d::velocity).default_value(0.02).min(1e-9)
+          .describe("v_s: sliding speed below which friction is proportional to speed"),
+      vector3("pad_centre", d::length)
+          .describe("centre of the support pad in the plane's axes (world, or the support body's); z raises the plane"),
+      quantity("pad_length", d::length).min(0.0).describe("pad extent along the plane's x (with pad_width)"),
+      quantity("pad_width", d::length).min(0.0).describe("pad extent along the plane's y (with pad_length)"),
+      quantity("height", d::length).default_value(0.0).describe("offset of the plane along its normal"),
+      quantity("points_x", d::none).min(1.0).max(100.0)
+          .describe("grid points along the pad's (or face's) first axis; default ceil(size / 1 m) within 3..20"),
+      quantity("points_y", d::none).min(1.0).max(100.0).describe("grid points along the second axis"),
+  };
+  ObservableSpec in_contact = observable("in_contact", d::none, "1 while the support carries load, else 0");
+  in_contact.any = true;
+  ObservableSpec on_support = observable("on_support", d::none, "1 while any support carries the body, else 0");
+  on_support.any = true;
+  m.observables = {observable("load", d::force, "normal force the support carries (on a body: over its supports)"),
+                   in_contact, on_support};
+  return m;
+}
+
 ForceModuleManifest spring_damper_module_manifest() {
   ForceModuleManifest m;
   m.name = "spring_damper";
@@ -131,7 +164,7 @@ std::vector<ActorManifest> shipped_actor_manifests() {
 
 std::vector<ForceModuleManifest> shipped_force_manifests() {
   return {gravity_module_manifest(), damper_module_manifest(), contact_module_manifest(),
-          spring_damper_module_manifest()};
+          spring_damper_module_manifest(), support_module_manifest()};
 }
 
 }  // namespace scn::plugins

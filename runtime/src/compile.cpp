@@ -273,6 +273,18 @@ std::int32_t Compiler::observable(const Expr& e) {
     observable_index_[key] = id;
     return id;
   }
+  for (const dsl::ForceModule& fm : doc_.model.forces) {
+    const plugin::ForceModuleManifest* m = fm.name == e.target ? manifests_.force(fm.kind) : nullptr;
+    if (m == nullptr) continue;  // else a module instance's own value: S1.load
+    for (const plugin::ObservableSpec& s : m->observables)
+      if (s.name == o.name) o.any = s.any;
+    o.provider = ObservableSpec::Provider::module;
+    o.modules.push_back(fm.name);
+    const auto id = static_cast<std::int32_t>(spec_.observables.size());
+    spec_.observables.push_back(std::move(o));
+    observable_index_[key] = id;
+    return id;
+  }
   if (doc_.model.joint(e.target) != nullptr) o.target_kind = plugin::TargetKind::joint;
   else if (doc_.model.wire(e.target) != nullptr) o.target_kind = plugin::TargetKind::wire;
   else o.target_kind = plugin::TargetKind::body;
@@ -285,7 +297,10 @@ std::int32_t Compiler::observable(const Expr& e) {
   } else {
     for (const dsl::ForceModule& fm : doc_.model.forces) {
       const plugin::ForceModuleManifest* m = manifests_.force(fm.kind);
-      if (m != nullptr && fm.target == o.target && declares(m->observables)) o.modules.push_back(fm.name);
+      if (m == nullptr || fm.target != o.target || !declares(m->observables)) continue;
+      o.modules.push_back(fm.name);
+      for (const plugin::ObservableSpec& s : m->observables)
+        if (s.name == o.name) o.any = o.any || s.any;
     }
     if (!o.modules.empty()) {
       o.provider = ObservableSpec::Provider::module;

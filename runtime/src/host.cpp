@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "scn/io/files.hpp"
+#include "step_check.hpp"
 
 namespace scn::runtime {
 
@@ -33,6 +34,7 @@ Host::Host(const RunSpec& spec, const Factories& factories)
     statics_ = solve_initial_statics(plant_.world, plant_.x0, held, plant_.environment.gravity);
     plant_.world.update(0.0, plant_.x0);
   }
+  check_support_step(spec, plant_, spec.integrator.method, spec.integrator.options.step);
   integrator_->reset(0.0, plant_.x0);
   integrator_->set_step_observer([this](double t0, double t1) {
     if (step_hook_) step_hook_(t0, t1);

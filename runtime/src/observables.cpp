@@ -41,12 +41,13 @@ std::function<double()> bind_observable(const ObservableSpec& o, const Plant& pl
     const double x = o.probe_x, y = o.probe_y;
     return [&sea, &w, x, y] { return sea.waves ? sea.waves->elevation(x, y, w.time()) : 0.0; };
   }
-  const plugin::Target t = plant.target(o.target, o.target_kind, o.origin);
   switch (o.provider) {
-    case ObservableSpec::Provider::intrinsic: return bind_intrinsic(o.quantity, t, plant.world);
+    case ObservableSpec::Provider::intrinsic:
+      return bind_intrinsic(o.quantity, plant.target(o.target, o.target_kind, o.origin), plant.world);
     case ObservableSpec::Provider::module: {
       // The sum over the module instances on the target that declare it (two contact modules
-      // on one block carry its weight together).
+      // on one block carry its weight together), or for an `any` observable 1 when one of
+      // them reports non-zero (a block on any of its supports); one instance for `S1.load`.
       std::vector<const mbd::ForceElement*> elements;
       for (const std::string& m : o.modules) {
         const auto it = plant.modules.find(m);
@@ -54,12 +55,14 @@ std::function<double()> bind_observable(const ObservableSpec& o, const Plant& pl
         elements.push_back(&plant.world.force(it->second));
       }
       const std::string name = o.name, where = o.origin + "'" + o.target + "." + o.name + "'";
-      return [elements, name, where] {
+      const bool any = o.any;
+      return [elements, name, where, any] {
         double sum = 0.0;
         for (const mbd::ForceElement* e : elements) {
           const std::optional<double> v = plugin::observable(*e, name);
           if (!v) throw RunError(where + ": force module '" + e->name() + "' declares '" + name +
                                  "' in its manifest but does not report it (a fault of the plug-in)");
+          if (any && *v != 0.0) return 1.0;
           sum += *v;
         }
         return sum;
@@ -67,6 +70,7 @@ std::function<double()> bind_observable(const ObservableSpec& o, const Plant& pl
     }
     case ObservableSpec::Provider::probe: break;  // above
     case ObservableSpec::Provider::actor: {
+      (void)plant.target(o.target, o.target_kind, o.origin);  // the target must exist
       const std::string target = o.target, kind = o.actor_kind, name = o.name;
       const std::string where = o.origin + "'" + o.target + "." + o.name + "'";
       return [actors, target, kind, name, where] {

@@ -18,7 +18,9 @@ StaticsReport solve_initial_statics(mbd::World& world, mbd::VecX& x0,
   rep.result = solve::solve_statics(world, x0, solve::held_mask(world, held_joints), o);
   // The world is evaluated at the result: every contact module reports its load there.
   for (int k = 0; k < world.num_forces(); ++k) {
-    if (auto load = plugin::observable(world.force(k), "contact_force")) rep.contacts.push_back({world.force(k).name(), *load});
+    auto load = plugin::observable(world.force(k), "contact_force");
+    if (!load) load = plugin::observable(world.force(k), "load");  // the support modules
+    if (load) rep.contacts.push_back({world.force(k).name(), *load});
   }
   if (!rep.result.converged) {
     const std::string msg = "statics: " + rep.result.message + "; the dynamics were not started";

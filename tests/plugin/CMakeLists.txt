@@ -13,7 +13,7 @@ scn_add_plugin(scn_test_throwing SOURCES broken/throwing.cpp OUTPUT_DIRECTORY ${
 set(broken_libs scn_test_no_entry scn_test_wrong_abi scn_test_duplicate scn_test_twice scn_test_throwing)
 
 scn_add_test(scn_plugin_tests
-  SOURCES test_registry.cpp test_physics.cpp test_manifests.cpp
+  SOURCES test_registry.cpp test_physics.cpp test_manifests.cpp test_support_module.cpp
   DEPS scn_plugin scn_actors_static scn_forces_static scn_solve scn_mbd scn_dsl GTest::gmock ${CMAKE_DL_LIBS})
 target_compile_options(scn_plugin_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)
 target_compile_definitions(scn_plugin_tests PRIVATE

@@ -10,3 +10,6 @@ scn_add_test(test_run_spec SOURCES test_run_spec.cpp
 # The statics before the dynamics, with the shipped plug-ins.
 scn_add_test(test_runtime_statics SOURCES test_statics.cpp
   DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static nlohmann_json::nlohmann_json)
+# The support module through the language: statics, lift-off, the step check.
+scn_add_test(test_runtime_supports SOURCES test_supports.cpp
+  DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static nlohmann_json::nlohmann_json)

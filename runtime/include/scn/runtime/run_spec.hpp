@@ -79,6 +79,7 @@ struct ObservableSpec {
   Provider provider = Provider::intrinsic;
   plugin::Quantity quantity{};         ///< intrinsic
   std::vector<std::string> modules;    ///< module instances on the target that report it (summed)
+  bool any = false;                    ///< module: 1 when any of them reports non-zero, else 0
   std::string actor_kind;              ///< actor: the kind whose running behaviour reports it
   double probe_x = 0, probe_y = 0;     ///< probe: the wave probe's point (world, m)
   std::string unit;                    ///< SI unit text for results ("N", "rad", …)

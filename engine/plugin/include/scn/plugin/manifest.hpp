@@ -51,6 +51,9 @@ struct ObservableSpec {
   Dimension dimension{};
   bool per_coordinate = false;  // as for SettingSpec
   std::string description;
+  // Read on a target several force modules act on: false sums their values (loads), true
+  // gives 1 when any of them reports a non-zero value, else 0 (a body on any support).
+  bool any = false;
 };
 
 struct ActorManifest {

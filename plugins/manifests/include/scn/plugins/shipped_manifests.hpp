@@ -17,6 +17,7 @@ plugin::ForceModuleManifest gravity_module_manifest();
 plugin::ForceModuleManifest damper_module_manifest();
 plugin::ForceModuleManifest contact_module_manifest();
 plugin::ForceModuleManifest spring_damper_module_manifest();
+plugin::ForceModuleManifest support_module_manifest();
 
 std::vector<plugin::ActorManifest> shipped_actor_manifests();
 std::vector<plugin::ForceModuleManifest> shipped_force_manifests();
