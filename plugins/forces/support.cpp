@@ -16,7 +16,9 @@
 // face, and points outside the face carry nothing — else over the whole face (body axes).
 // The midpoint rule on the grid gives the exact resultant and moment of a linear pressure.
 // Regularisation: a tangential load F_t < μ·F_n creeps at v_s·F_t/(μ·F_n) instead of sticking.
-// Observables: `load` = Σ F_n,i (N), `in_contact` and `on_support` = 1 while load > 0.
+// A point deeper than the body's thickness across the face is not in contact (the body lies
+// wholly beyond the plane there). Observables: `load` = Σ F_n,i (N), `in_contact` and
+// `on_support` = 1 while load > 0.
 // V = Σ ½·A_i·k″·δ_i² (J).
 #include <algorithm>
 #include <array>
@@ -140,7 +142,7 @@ class Support final : public mbd::ForceElement, public ObservableSource {
       for (const GridPoint& g : fc.grid) {
         const Vec3 p = ob + Rb * g.p;
         const double depth = (f.O - p).dot(f.n);
-        if (depth > 0.0) contact(w, f, g.p, p, depth, g.area, acc);
+        if (depth > 0.0 && depth < 2 * fc.half) contact(w, f, g.p, p, depth, g.area, acc);
       }
       return;
     }
@@ -151,7 +153,7 @@ class Support final : public mbd::ForceElement, public ObservableSource {
       const Vec3 s = f.O + g.p.x() * f.e1 + g.p.y() * f.e2;
       const Vec3 sb = Rb.transpose() * (s - ob);
       const double t = (fc.half - fc.sign * sb[fc.axis]) / nd;  // p = s + t·n
-      if (t >= 0.0) continue;                                   // the face is above the pad
+      if (t >= 0.0 || -t >= 2 * fc.half) continue;  // the face above the pad, or the whole body below it
       const Vec3 pb = sb + t * n_b;
       if (!shape_.inside(fc, pb)) continue;
       contact(w, f, pb, s + t * f.n, -t, g.area, acc);

@@ -164,8 +164,9 @@ TEST(SupportModule, CylinderEndDiscCarriesItsArea) {
 }
 
 // A rigid block with its centre of mass off-centre by (e_x, e_y) on four equal pads at
-// (±a, ±b): the linear-spring solution R = W/4 (1 ± e_x/a ± e_y/b) (lever arms), found by the
-// statics solver from a guess 5 cm above the pads.
+// (±a, ±b): the linear-spring solution R = W/4 (1 ± e_x/a ± e_y/b) (lever arms, e the centre
+// of mass's position over the pads' centre), found by the statics solver from a guess 5 cm
+// above the pads.
 TEST(SupportModule, FourPadsShareTheWeightByLeverArms) {
   const double m = 800e3, a = 7.0, b = 5.0, ex = 1.2, ey = -0.8, k = 2.0e8, pad = 2.0;
   const Vec3 size(20.0, 15.0, 8.0);
@@ -185,12 +186,21 @@ TEST(SupportModule, FourPadsShareTheWeightByLeverArms) {
   const solve::StaticsResult r = solve::solve_statics(w, x, std::vector<bool>(static_cast<std::size_t>(w.nv()), false));
   ASSERT_TRUE(r.converged) << r.message;
   const double W = m * g0;
+  // The centre of mass where the statics left it (the block may shift and turn a little
+  // while it settles from the guess; nothing holds it sideways at rest).
+  const Vec3 G = w.point_position({0, 0}, Vec3(ex, ey, 0.0));
   double sum = 0;
   for (int i = 0; i < 4; ++i) {
-    const double ref = W / 4 * (1 + ex * at[i].x() / (a * a) + ey * at[i].y() / (b * b));
+    // The pads' own area moments resist the tilt too: a² → a² + (L²/12)(1 − 1/n²), the
+    // second moment of a pad on its n × n midpoint grid (n = 3 by default for 2 m).
+    const double ip = pad * pad / 12 * (1 - 1.0 / 9);
+    const double ref = W / 4 * (1 + G.x() * at[i].x() / (a * a + ip) + G.y() * at[i].y() / (b * b + ip));
+    const double lever = W / 4 * (1 + G.x() * at[i].x() / (a * a) + G.y() * at[i].y() / (b * b));
+    EXPECT_NEAR(observe(w, "S" + std::to_string(i + 1), "load") / lever, 1.0, 0.01);  // point supports
     const double load = observe(w, "S" + std::to_string(i + 1), "load");
-    EXPECT_NEAR(load / ref, 1.0, 0.01) << "S" << i + 1;
+    EXPECT_NEAR(load / ref, 1.0, 1e-6) << "S" << i + 1;
     RecordProperty("S" + std::to_string(i + 1) + "_share_error", ::testing::PrintToString(load / ref - 1));
+    RecordProperty("com_shift", ::testing::PrintToString(std::hypot(G.x() - ex, G.y() - ey)));
     sum += load;
   }
   EXPECT_NEAR(sum / W, 1.0, 1e-9);

@@ -96,7 +96,8 @@ std::vector<std::vector<double>> read_csv(const fs::path& file, std::vector<std:
 }  // namespace
 
 // Statics: the four keel blocks carry W/4 (1 + e_x x_i/a² + e_y y_i/b²), a = 7 m, b = 5 m,
-// (e_x, e_y) = (1.5, −1) m (a rigid block on equal linear supports), in the statics report.
+// (e_x, e_y) ≈ (1.5, −1) m the centre of mass over the pads' centre (a rigid block on equal
+// linear supports), in the statics report.
 TEST(RuntimeSupports, StaticsSharesTheWeightByLeverArms) {
   Shipped shipped;
   const dsl::LoadResult loaded = shipped.load("keel.scn", block_model());
@@ -104,12 +105,19 @@ TEST(RuntimeSupports, StaticsSharesTheWeightByLeverArms) {
   const runtime::StaticsReport& st = sim.statics();
   ASSERT_TRUE(st.result.converged) << st.result.message;
   ASSERT_EQ(st.contacts.size(), 4u);
-  const double W = 800e3 * kG, a = 7, b = 5, ex = 1.5, ey = -1;
+  const double W = 800e3 * kG, a = 7, b = 5;
+  // The centre of mass where the statics left it (it may shift a little while settling).
+  const mbd::Vec3 G = sim.world().point_position(sim.world().body("Block", "Block"), mbd::Vec3(1.5, -1, 0));
+  EXPECT_LT(std::hypot(G.x() - 1.5, G.y() + 1), 0.05);
+  const double ex = G.x(), ey = G.y();
   const double x[4] = {a, -a, -a, a}, y[4] = {b, b, -b, -b};
   for (int i = 0; i < 4; ++i) {
-    const double ref = W / 4 * (1 + ex * x[i] / (a * a) + ey * y[i] / (b * b));
+    const double ip = 4.0 / 12 * (1 - 1.0 / 9);  // a pad's own second moment (2 m, 3 × 3 grid)
+    const double ref = W / 4 * (1 + ex * x[i] / (a * a + ip) + ey * y[i] / (b * b + ip));
     EXPECT_EQ(st.contacts[static_cast<std::size_t>(i)].name, "S" + std::to_string(i + 1));
-    EXPECT_NEAR(st.contacts[static_cast<std::size_t>(i)].load / ref, 1.0, 0.01) << i;
+    EXPECT_NEAR(st.contacts[static_cast<std::size_t>(i)].load / ref, 1.0, 1e-6) << i;
+    RecordProperty("S" + std::to_string(i + 1) + "_share_error",
+                   ::testing::PrintToString(st.contacts[static_cast<std::size_t>(i)].load / ref - 1));
   }
 }
 
@@ -167,7 +175,8 @@ TEST(RuntimeSupports, ObservablesAreCheckedByLint) {
   const dsl::LoadResult unit = shipped.load("unit.scn", block_model() + "guard Off when S2.load < 1 m\n", 1);
 }
 
-// Ten times stiffer keel blocks at a 50 ms step: the run refuses to start and says why.
+// The same keel blocks at a 50 ms step: the run refuses to start and says why (the friction
+// on the 800 t block limits rk4 to about 11 ms).
 TEST(RuntimeSupports, UnstableStepIsRefusedWithTheReason) {
   Shipped shipped;
   const dsl::LoadResult loaded = shipped.load("stiff.scn", block_model("50 ms"));
@@ -176,6 +185,7 @@ TEST(RuntimeSupports, UnstableStepIsRefusedWithTheReason) {
     FAIL() << "a 50 ms rk4 step was accepted";
   } catch (const runtime::CompileError& e) {
     const std::string m = e.what();
+    RecordProperty("message", m);
     EXPECT_NE(m.find("stiff.scn:"), std::string::npos) << m;
     EXPECT_NE(m.find("support modules on body 'Block' (S1, S2, S3, S4): rk4 at a step of 0.05 s"), std::string::npos) << m;
     EXPECT_NE(m.find("take a step of at most"), std::string::npos) << m;
