@@ -14,3 +14,6 @@ scn_add_test(test_runtime_statics SOURCES test_statics.cpp
 scn_add_test(test_marine_example SOURCES test_marine_example.cpp
   DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static scn_marine_static)
 target_include_directories(test_marine_example PRIVATE ${PROJECT_SOURCE_DIR}/plugins/marine)
+# The support module through the language: statics, lift-off, the step check.
+scn_add_test(test_runtime_supports SOURCES test_supports.cpp
+  DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static nlohmann_json::nlohmann_json)
