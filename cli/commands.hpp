@@ -52,6 +52,9 @@ struct RunOptions {
 // Exit code: 0 run completed, 1 errors in the file or a failed run (results so far are
 // kept), 2 could not run (unreadable file, results folder not writable: checked before
 // t = 0), 128 + n stopped by signal n — SIGINT 130, SIGHUP 129, SIGTERM 143 (results kept).
+/// Exit code of `scn run` when the run ended but a verdict check failed (0: ran and every
+/// check passed; 1: errors in the file or a failed run; 2: could not run).
+inline constexpr int kExitCheckFailed = 3;
 int run(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 struct StaticsOptions {

@@ -69,6 +69,27 @@ std::string seconds_text(double s) {
   return os.str();
 }
 
+// The verdict table: one line per check, then the warnings.
+void print_verdict(const runtime::Verdict& v, std::ostream& out) {
+  if (v.checks.empty() && v.warnings.empty()) return;
+  out << "  verdict: " << (v.checks.empty() ? "no checks declared" : v.status) << "\n";
+  if (!v.checks.empty()) {
+    out << "    " << std::left << std::setw(24) << "check" << std::setw(16) << "subject" << std::right << std::setw(13)
+        << "value" << std::setw(13) << "limit" << "  " << std::left << std::setw(5) << "unit" << std::right
+        << std::setw(9) << "margin" << std::setw(14) << "worst at [s]" << "  status\n";
+    for (const auto& c : v.checks) {
+      std::ostringstream margin;
+      margin << std::fixed << std::setprecision(1) << 100 * c.margin << " %";
+      out << "    " << std::left << std::setw(24) << c.name << std::setw(16) << c.subject << std::right
+          << std::setprecision(6) << std::setw(13) << c.value << std::setw(13) << c.limit << "  " << std::left
+          << std::setw(5) << c.unit << std::right << std::setw(9) << margin.str() << std::setw(14)
+          << seconds_text(c.time_of_worst) << "  " << c.status << "\n";
+    }
+  }
+  for (const auto& w : v.warnings)
+    out << "    warning: " << w.subject << " at t = " << seconds_text(w.time) << " s: " << w.message << " [" << w.kind << "]\n";
+}
+
 }  // namespace
 
 int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
@@ -153,6 +174,7 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   out << "  " << r.integrator_steps << " integrator steps, " << r.devs_transitions << " DEVS transitions, "
       << seconds_text(r.wall_seconds) << " s wall (" << std::setprecision(4)
       << (r.wall_seconds > 0 ? r.end_time / r.wall_seconds : 0.0) << "x real time)\n";
+  print_verdict(r.verdict, out);
   if (!o.output_dir.empty())
     out << "  results in " << o.output_dir << "/ (timeseries.csv + .json, events.jsonl, summary.json, timing.json)\n";
   if (!r.ok) {
@@ -160,7 +182,7 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
     return 1;
   }
   if (r.end_reason.rfind("interrupted", 0) == 0) return 128 + (g_signal.load() ? g_signal.load() : SIGINT);
-  return 0;
+  return r.verdict.failed() ? kExitCheckFailed : 0;
 }
 
 }  // namespace scn::cli

@@ -15,6 +15,7 @@
 #include "parser.hpp"
 #include "scn/dsl/frontend.hpp"
 #include "scn/dsl/units.hpp"
+#include "scn/plugin/capacities.hpp"
 #include "scn/plugin/observables.hpp"
 
 namespace scn::dsl {
@@ -138,6 +139,10 @@ class Resolver {
   void force_block(int file, const ast::Block& b, const Scope& scope);
   void integrator_block(int file, const ast::Block& b, const Scope& scope);
   void init_block(int file, const ast::Block& b, const Scope& scope);
+  void lift_block(int file, const ast::Block& b, const Scope& scope);
+  bool capacity(int file, const ast::Property& p, const std::string& key, const std::vector<plugin::SettingSpec>& table,
+                const Scope& scope, Capacities& out);
+  void check_lift_references();
   void env_block(int file, const ast::EnvBlock& b);
   void wave_model(int file, const ast::ModelSetting& m, env::WaveSpec& out);
   void wind_model(int file, const ast::ModelSetting& m, env::WindSpec& out);
@@ -1069,12 +1074,20 @@ void Resolver::model_block(int file, const ast::Block& b, const Scope& scope, Mu
     integrator_block(file, b, scope);
   } else if (kind == "init") {
     init_block(file, b, scope);
+  } else if (kind == "lift") {
+    lift_block(file, b, scope);
   } else {
-    static const std::vector<std::string> kinds = {"body", "joint", "wire", "multibody", "force", "integrator", "init"};
+    static const std::vector<std::string> kinds = {"body", "joint", "wire", "multibody", "force", "integrator", "init", "lift"};
     const std::string near = nearest_name(kind, kinds);
     diags_.error("L02", at, "unknown declaration '" + kind + "'",
                  near.empty() ? std::string() : "did you mean '" + near + "'?");
   }
+}
+
+// A block's own keys plus the names of a declared settings table.
+std::vector<std::string> with_names(std::vector<std::string> keys, const std::vector<plugin::SettingSpec>& table) {
+  for (const auto& s : table) keys.push_back(s.name);
+  return keys;
 }
 
 // Iterates the `key = value` items of a block, reporting keys not in `known`.
@@ -1125,8 +1138,11 @@ void Resolver::body_block(int file, const ast::Block& b, const Scope& scope, con
     if (s.kind == ShapeKind::sphere) s.size = {v.args[0].si, v.args[0].si, v.args[0].si};
   };
   bool has_mass = false;
-  properties(diags_, file, b, {"mass", "density", "com", "inertia", "products", "shape", "display", "fixed"},
+  Capacities caps{name, TargetKind::body, {}, body.loc};
+  properties(diags_, file, b,
+             with_names({"mass", "density", "com", "inertia", "products", "shape", "display", "fixed"}, plugin::body_capacities()),
              "body '" + name + "'", [&](const std::string& key, const ast::Property& p) {
+               if (capacity(file, p, key, plugin::body_capacities(), scope, caps)) return;
                const Value v = eval(file, p.value, scope);
                if (v.kind == Value::Kind::invalid) return;
                if (key == "mass") {
@@ -1154,6 +1170,7 @@ void Resolver::body_block(int file, const ast::Block& b, const Scope& scope, con
                    body.fixed = v.text == "true";
                }
              });
+  if (!caps.settings.empty()) doc_.model.capacities.push_back(std::move(caps));
   for (const auto& item : b.items) {
     if (const auto* pt = boost::get<ast::PointDecl>(&item)) {
       const SourceLoc pat = loc(file, pt->name);
@@ -1295,8 +1312,10 @@ void Resolver::wire_block(int file, const ast::Block& b, const Scope& scope, con
   Wire w;
   w.name = name;
   w.loc = loc(file, b.names[0]);
-  properties(diags_, file, b, {"from", "to", "length", "EA", "damping", "type", "parts"}, "wire '" + name + "'",
-             [&](const std::string& key, const ast::Property& p) {
+  Capacities caps{name, TargetKind::wire, {}, w.loc};
+  properties(diags_, file, b, with_names({"from", "to", "length", "EA", "damping", "type", "parts"}, plugin::wire_capacities()),
+             "wire '" + name + "'", [&](const std::string& key, const ast::Property& p) {
+               if (capacity(file, p, key, plugin::wire_capacities(), scope, caps)) return;
                const Value v = eval(file, p.value, scope);
                if (v.kind == Value::Kind::invalid) return;
                if (key == "from" || key == "to") {
@@ -1329,6 +1348,7 @@ void Resolver::wire_block(int file, const ast::Block& b, const Scope& scope, con
                    w.parts = static_cast<int>(v.si);
                }
              });
+  if (!caps.settings.empty()) doc_.model.capacities.push_back(std::move(caps));
   doc_.model.wires.push_back(std::move(w));
 }
 
@@ -1402,6 +1422,95 @@ void Resolver::integrator_block(int file, const ast::Block& b, const Scope& scop
       (key == "rtol" ? integ.rtol : integ.atol) = v.si;
     }
   });
+}
+
+// A capacity (SWL, MBL, …) on a wire or a body, checked against its declaration.
+bool Resolver::capacity(int file, const ast::Property& p, const std::string& key,
+                        const std::vector<plugin::SettingSpec>& table, const Scope& scope, Capacities& out) {
+  for (const auto& spec : table)
+    if (spec.name == key) {
+      Setting s;
+      if (setting(file, p, spec, d::none, scope, s)) out.settings.push_back(s);
+      return true;
+    }
+  return false;
+}
+
+// lift { class = offshore  DAF = 1.2  load = Block  clearance Block Quay { min = 1 m } }
+void Resolver::lift_block(int file, const ast::Block& b, const Scope& scope) {
+  Lift& lift = doc_.model.lift;
+  const SourceLoc at = loc(file, b.kind);
+  if (lift.present) {
+    diags_.error("L03", at, "a second 'lift' block (the first is at " + where(lift.loc) + ")");
+    return;
+  }
+  if (!b.names.empty()) {
+    diags_.error("L01", at, "'lift' takes no name: lift { class = ...  load = ... }");
+    return;
+  }
+  lift.present = true;
+  lift.loc = at;
+  properties(diags_, file, b, with_names({}, plugin::lift_settings()), "lift", [&](const std::string& key, const ast::Property& p) {
+    for (const auto& spec : plugin::lift_settings())
+      if (spec.name == key) {
+        Setting s;
+        if (!setting(file, p, spec, d::none, scope, s)) return;
+        if (key == "load") {
+          s.symbol = scope.prefix + s.symbol;
+          lift.load_loc = s.loc;
+        }
+        lift.settings.push_back(s);
+      }
+  });
+  for (const auto& item : b.items) {
+    if (const auto* pt = boost::get<ast::PointDecl>(&item)) {
+      diags_.error("L01", loc(file, pt->name), "a lift holds settings and clearance blocks, not points");
+      continue;
+    }
+    const auto* nb = boost::get<x3::forward_ast<ast::Block>>(&item);
+    if (!nb) continue;
+    const ast::Block& c = nb->get();
+    if (c.kind.name != "clearance") {
+      diags_.error("L02", loc(file, c.kind), "unknown block '" + c.kind.name + "' in lift", "did you mean 'clearance'?");
+      continue;
+    }
+    if (c.names.size() != 2) {
+      diags_.error("L01", loc(file, c.kind), "a clearance names two bodies: clearance Block Quay { min = 1 m }");
+      continue;
+    }
+    Clearance cl;
+    cl.a = scope.prefix + c.names[0].name;
+    cl.b = scope.prefix + c.names[1].name;
+    cl.loc = loc(file, c.names[0]);
+    properties(diags_, file, c, with_names({}, plugin::clearance_settings()), "clearance",
+               [&](const std::string& key, const ast::Property& p) {
+                 for (const auto& spec : plugin::clearance_settings())
+                   if (spec.name == key) {
+                     Setting s;
+                     if (setting(file, p, spec, d::none, scope, s)) cl.settings.push_back(s);
+                   }
+               });
+    lift.clearances.push_back(std::move(cl));
+  }
+}
+
+// The lift's load and clearance bodies, once every name is known.
+void Resolver::check_lift_references() {
+  const Lift& lift = doc_.model.lift;
+  if (!lift.present) return;
+  std::vector<std::string> bodies;
+  for (const auto& b : doc_.model.bodies) bodies.push_back(b.name);
+  auto check = [&](const std::string& name, SourceLoc at, const std::string& what) {
+    if (doc_.model.body(name) != nullptr) return;
+    const std::string near = nearest_name(name, bodies);
+    diags_.error("L02", at, "undefined body '" + name + "' (" + what + ")", near.empty() ? "" : "did you mean '" + near + "'?");
+  };
+  for (const auto& s : lift.settings)
+    if (s.name == "load") check(s.symbol, s.loc, "the lift's load");
+  for (const auto& c : lift.clearances) {
+    check(c.a, c.loc, "clearance");
+    check(c.b, c.loc, "clearance");
+  }
 }
 
 void Resolver::init_block(int file, const ast::Block& b, const Scope& scope) {
@@ -2031,6 +2140,7 @@ void Resolver::resolve() {
       diags_.error("L02", f.loc, "undefined target '" + f.target + "' of force module '" + f.name + "'",
                    near.empty() ? "" : "did you mean '" + near + "'?");
     }
+  check_lift_references();
   for (const auto& [file, b] : inits) init_block(file, *b, Scope{});
   for (auto& w : doc_.model.wires) {
     for (const auto& s : doc_.model.init.wires)

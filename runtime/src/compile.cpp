@@ -42,6 +42,7 @@ class Compiler {
     integrator();
     initial_state();
     scenario();
+    lift_plan();
     spec_.gravity = vec(doc_.model.gravity);
     spec_.sea = doc_.sea;
     spec_.air = doc_.air;
@@ -63,6 +64,7 @@ class Compiler {
   void integrator();
   void initial_state();
   void scenario();
+  void lift_plan();
   scenario::TriggerExpr trigger(const dsl::Trigger& t) const;
   scenario::Condition condition(const Expr& e);
   std::int32_t observable(const Expr& e);
@@ -195,6 +197,16 @@ SettingsSpec Compiler::settings(const std::vector<dsl::Setting>& list) const {
     out.values.set(x.name, v);
   }
   return out;
+}
+
+void Compiler::lift_plan() {
+  for (const dsl::Capacities& c : doc_.model.capacities)
+    spec_.capacities.push_back({c.entity, c.kind, settings(c.settings), where(c.loc)});
+  const dsl::Lift& l = doc_.model.lift;
+  spec_.lift.present = l.present;
+  spec_.lift.settings = settings(l.settings);
+  spec_.lift.origin = where(l.loc);
+  for (const dsl::Clearance& c : l.clearances) spec_.lift.clearances.push_back({c.a, c.b, settings(c.settings), where(c.loc)});
 }
 
 void Compiler::modules() {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host.hpp"
+#include "verdict.hpp"
 #include "scn/runtime/interrupt.hpp"
 #include "scn/io/files.hpp"
 #include "scn/io/timeseries.hpp"
@@ -119,8 +120,10 @@ RunResult Simulation::run(const RunOptions& o) {
   scenario::Runner runner(host.plan(), host);
   io::EventLog events(dir);
   std::vector<scenario::ActorPhase> phases(spec_.actions.size(), scenario::ActorPhase::kReady);
+  VerdictObserver verdict(spec_, host.plant());
   host.set_log_hook([&](const std::string& what, const std::string& who, double t, const std::string& detail) {
     events.write(event_json(what, who, t, detail));
+    if (what == "guard fired") verdict.guard_fired(who, t);
   });
   // Phase changes: arming (→ WAIT) always, Δt polls (ACT ↔ CHECK) only when asked for.
   runner.simulator().set_trace([&](const devs::TraceRecord& r) {
@@ -206,6 +209,7 @@ RunResult Simulation::run(const RunOptions& o) {
     flush(t0);
     host.evaluate(t1, host.integrator().state());
     track(t1);
+    verdict.observe(t1);
     bool sampled = false;
     for (double ts = static_cast<double>(next_sample) * o.record_interval; ts <= t1 * (1 + 1e-12);
          ts = static_cast<double>(++next_sample) * o.record_interval) {
@@ -230,6 +234,7 @@ RunResult Simulation::run(const RunOptions& o) {
 
   host.evaluate(0.0, host.integrator().state());
   track(0.0);
+  verdict.observe(0.0);
   record(0.0);
   flush(0.0);
   next_sample = 1;
@@ -250,6 +255,15 @@ RunResult Simulation::run(const RunOptions& o) {
   res.end_time = std::min(runner.time(), host.integrator().time());
   flush(res.end_time * (1 + 1e-12));
   pending.clear();  // past the end
+  // The verdict sees the state at the end time too (the step beyond it is dropped).
+  if (res.ok && host.integrator().time() > res.end_time) {
+    try {
+      host.integrator().dense_output(res.end_time, xs);
+      host.evaluate(res.end_time, xs);
+      verdict.observe(res.end_time);
+    } catch (const std::exception&) {  // outside the last step: the verdict ends at the last step
+    }
+  }
   // The final row at the end time (the plant may have been integrated a step beyond it).
   if (res.ok && res.end_time > last_sample) {
     try {
@@ -272,6 +286,7 @@ RunResult Simulation::run(const RunOptions& o) {
   res.wall_seconds = seconds_since(wall0);
   for (std::size_t i = 0; i < res.wires.size(); ++i)
     if (slack[i]) res.wires[i].slack_seconds += res.end_time - slack_since[i];
+  res.verdict = verdict.finish(res.end_time);
   events.write(event_json("stop", "scenario", res.end_time, res.end_reason));
   if (dir.empty()) return res;
 
@@ -305,6 +320,7 @@ RunResult Simulation::run(const RunOptions& o) {
                                      {"seconds", w.slack_seconds},
                                      {"first", w.first_slack >= 0 ? J(w.first_slack) : J(nullptr)}}}});
   }
+  j["verdict"] = J::parse(verdict_json(res.verdict));
   j["statistics"] = {{"integrator", host.integrator().name()},
                      {"integrator_steps", res.integrator_steps},
                      {"rhs_evaluations", res.rhs_evaluations},

@@ -95,6 +95,7 @@ struct Wire {
   SourceLoc from_loc, to_loc;
 };
 
+
 // A setting after checking against a manifest.
 struct Setting {
   std::string name;
@@ -104,6 +105,30 @@ struct Setting {
   std::string symbol;          // symbol or reference
   Dimension dim{};
   SourceLoc loc;
+};
+
+// Capacities of one wire or body, by name (`wire W1 { SWL = 500 tf }`).
+struct Capacities {
+  std::string entity;          // wire or body name
+  TargetKind kind = TargetKind::wire;
+  std::vector<Setting> settings;
+  SourceLoc loc;
+};
+
+// A clearance between two bodies' shapes (`clearance A B { min = 1 m }` in `lift`).
+struct Clearance {
+  std::string a, b;            // body names
+  std::vector<Setting> settings;
+  SourceLoc loc;
+};
+
+// The lift plan (`lift { class = offshore  DAF = 1.2  load = Block ... }`), at most one.
+struct Lift {
+  bool present = false;
+  std::vector<Setting> settings;  // scn/plugin/capacities.hpp lift_settings()
+  std::vector<Clearance> clearances;
+  SourceLoc loc;
+  SourceLoc load_loc;
 };
 
 struct ForceModule {
@@ -159,6 +184,8 @@ struct Model {
   Vec3 gravity{0, 0, -9.80665};  // [m/s^2]
   Integrator integrator;
   InitialState init;
+  std::vector<Capacities> capacities;  // wires' and bodies' SWL, MBL, … in declaration order
+  Lift lift;
 
   const Body* body(const std::string& name) const;
   const Joint* joint(const std::string& name) const;

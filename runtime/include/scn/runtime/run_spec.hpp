@@ -127,6 +127,29 @@ struct WireInit {
   Origin origin;
 };
 
+/// Capacities on a wire or a body (SWL, MBL, safety_factor, share; scn/plugin/capacities.hpp).
+struct CapacitySpec {
+  std::string entity;
+  plugin::TargetKind kind = plugin::TargetKind::wire;
+  SettingsSpec settings;
+  Origin origin;
+};
+
+/// A clearance between two bodies' shapes.
+struct ClearanceSpec {
+  std::string a, b;
+  SettingsSpec settings;  ///< `min`
+  Origin origin;
+};
+
+/// The lift plan: class, design DAF, load, limits (scn/plugin/capacities.hpp lift_settings()).
+struct LiftSpec {
+  bool present = false;
+  SettingsSpec settings;
+  std::vector<ClearanceSpec> clearances;
+  Origin origin;
+};
+
 struct RunSpec {
   std::vector<mbd::MultibodySpec> multibodies;
   std::vector<Origin> multibody_origins;
@@ -148,6 +171,8 @@ struct RunSpec {
   std::vector<ActionSpec> actions;
   std::vector<GuardSpec> guards;
   std::optional<scenario::Condition> stop;
+  std::vector<CapacitySpec> capacities;  ///< for the verdict only: they never change the run
+  LiftSpec lift;
 };
 
 }  // namespace scn::runtime

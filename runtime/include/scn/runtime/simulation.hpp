@@ -25,6 +25,7 @@
 
 #include "scn/runtime/run_spec.hpp"
 #include "scn/runtime/statics_step.hpp"
+#include "scn/runtime/verdict.hpp"
 
 namespace scn::runtime {
 
@@ -83,6 +84,7 @@ struct RunResult {
   std::uint64_t integrator_steps = 0, rhs_evaluations = 0, devs_events = 0, devs_transitions = 0,
                 samples = 0;
   double wall_seconds = 0;
+  Verdict verdict;                  // the lift-plan checks and built-in warnings (verdict.hpp)
 };
 
 class Host;
