@@ -71,6 +71,13 @@ TEST(SweepCli, GridCasesHaveTheBytesOfSingleRuns) {
   EXPECT_EQ(j["cases"][4]["status"], "ok");
   EXPECT_EQ(j["values"]["mass"].size(), 3u);
   EXPECT_NE(read(dir + "/sw/sweep.csv").find("0005,50 t,50000,2 m/min,"), std::string::npos);
+  // `scn report` on the folder: the operability page over the two parameters.
+  const Result rep = scn(dir, "report " + dir + "/sw --rows hoist_rate --cols mass");
+  ASSERT_EQ(rep.code, 0) << rep.out;
+  const std::string page = read(dir + "/sw/report.html");
+  EXPECT_NE(page.find("Operability: hoist_rate × mass"), std::string::npos);
+  EXPECT_NE(page.find("<tr><th>2 m/min</th>"), std::string::npos);
+  EXPECT_NE(page.find("title=\"cases 0005\">pass"), std::string::npos);
 }
 
 TEST(SweepCli, MpiRanksGiveTheAggregateOfLocalProcesses) {
@@ -218,6 +225,32 @@ TEST(SweepCli, FailingCaseIsRecordedAndTheSweepGoesOn) {
   EXPECT_EQ(scn(dir, "sweep " + dir + "/hoist.scn -o " + dir + "/sw -q -j 1 --list 'mass=0.001 kg,50 t'").code, 1);
   EXPECT_EQ(read(dir + "/sw/cases/0001/case.json"), marker);
 }
+
+#ifdef SCN_TEST_ABORT_PLUGIN_DIR
+TEST(SweepCli, CrashedCaseIsRecordedWithItsSignalAndTheSweepGoesOn) {
+  const std::string dir = unique_dir();
+  // A plug-in force module that aborts its process once t reaches `crash_at`.
+  std::string text = "param crash_at = 1000 s\n" + test::hoist_scenario();
+  text.replace(text.find("force gravity G { }"), 19, "force gravity G { }\nforce abort_at X { time = crash_at }");
+  write(dir + "/hoist.scn", text);
+  const std::string cmd = "sweep " + dir + "/hoist.scn -o " + dir + "/sw -q -j 2 --plugin-path " +
+                          SCN_TEST_ABORT_PLUGIN_DIR + " --list 'crash_at=0.5 s,1000 s'";
+  const Result r = scn(dir, cmd);
+  EXPECT_EQ(r.code, 1) << r.out;
+  const auto j = nlohmann::json::parse(read(dir + "/sw/sweep.json"));
+  ASSERT_EQ(j["cases"].size(), 2u) << j.dump(2);
+  EXPECT_EQ(j["cases"][0]["status"], "crashed") << j["cases"][0].dump();
+  EXPECT_NE(j["cases"][0]["reason"].get<std::string>().find("SIGABRT"), std::string::npos) << j["cases"][0].dump();
+  EXPECT_EQ(j["cases"][0]["passed"], false);
+  EXPECT_EQ(j["cases"][1]["status"], "ok") << j["cases"][1].dump();
+  const auto marker = nlohmann::json::parse(read(dir + "/sw/cases/0001/case.json"));
+  EXPECT_EQ(marker["exit_status"], -SIGABRT);
+  // A crashed case is complete: the same command again runs nothing and rewrites nothing.
+  const std::string before = read(dir + "/sw/cases/0001/case.json");
+  EXPECT_EQ(scn(dir, cmd).code, 1);
+  EXPECT_EQ(read(dir + "/sw/cases/0001/case.json"), before);
+}
+#endif
 
 TEST(SweepCli, MonteCarloWithASeedIsReproducible) {
   const std::string dir = unique_dir();
