@@ -318,7 +318,7 @@ int sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
       code = -1;
     } else if (WIFEXITED(wstatus)) {
       code = WEXITSTATUS(wstatus);
-      if (code == 0) {
+      if (code == 0 || code == kExitCheckFailed) {  // it ran; a failed check is in its verdict
         st = "ok";
       } else if (code == 130) {
         return;  // interrupted: not complete

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -492,7 +493,11 @@ std::string write_aggregate(const std::string& dir, const std::vector<Case>& cas
     if (summary.contains("verdict")) {
       const json& v = summary["verdict"];
       auto from = [&](const json& x) {
-        if (x.is_string()) verdict = x;
+        if (x.is_string()) {  // "PASS"/"FAIL"/"WARN" as scn run writes it, or lower case
+          std::string t = x.get<std::string>();
+          std::transform(t.begin(), t.end(), t.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+          verdict = t;
+        }
         else if (x.is_boolean()) verdict = x.get<bool>() ? "pass" : "fail";
       };
       from(v);
@@ -501,6 +506,11 @@ std::string write_aggregate(const std::string& dir, const std::vector<Case>& cas
           if (verdict.is_null() && v.contains(k)) from(v[k]);
         if (v.contains("margin"))
           if (const json* m = number_in(v["margin"])) margin = *m;
+        if (margin.is_null() && v.contains("checks") && v["checks"].is_array())  // the smallest check margin
+          for (const auto& check : v["checks"])
+            if (check.is_object() && check.contains("margin"))
+              if (const json* m = number_in(check["margin"]); m && (margin.is_null() || m->get<double>() < margin.get<double>()))
+                margin = *m;
         if (v.contains("max_tilt"))
           if (const json* t = number_in(v["max_tilt"])) tilt = *t;
       }

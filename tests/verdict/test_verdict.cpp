@@ -11,63 +11,27 @@
 #include <sstream>
 #include <string>
 
-#include "scn/dsl/frontend.hpp"
-#include "scn/dsl/manifests.hpp"
 #include "scn/plugin/capacities.hpp"
-#include "scn/plugin/export.hpp"
-#include "scn/plugin/registry.hpp"
-#include "scn/runtime/compile.hpp"
-#include "scn/runtime/simulation.hpp"
-
-SCN_PLUGIN_DECLARE_STATIC(scn_actors);
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
+#include "scn_test/shipped.hpp"
 
 using namespace scn;
 namespace fs = std::filesystem;
+using test::Shipped;
 
 namespace {
 
 constexpr double kG = 9.80665;
 constexpr double kDeg = M_PI / 180.0;
 
-struct Shipped {
-  plugin::Registry registry;
-  dsl::ManifestRegistry manifests;
-  Shipped() {
-    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
-    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-    for (const auto& a : registry.actors()) manifests.add_actor(*a.manifest);
-    for (const auto& f : registry.forces()) manifests.add_force(*f.manifest);
-  }
-  runtime::Factories factories() const {
-    runtime::Factories f;
-    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
-      return registry.create_actor(k, w, t, s);
-    };
-    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
-                     const plugin::Settings& s, const plugin::Environment& e) {
-      return registry.create_force(k, w, n, t, s, e);
-    };
-    return f;
-  }
-};
-
-fs::path scenario_file(const std::string& name, const std::string& text) {
-  const fs::path file = fs::temp_directory_path() / ("scn_verdict_" + name + ".scn");
-  std::ofstream(file) << text;
-  return file;
-}
-
-/// Loads the text; the diagnostics as text.
+/// Loads the text (written to a scratch file of its own); the diagnostics as text.
 dsl::LoadResult load(const Shipped& s, const std::string& name, const std::string& text, std::string& diags) {
-  dsl::LoadOptions lo;
-  lo.manifests = &s.manifests;
-  dsl::LoadResult r = dsl::load_file(scenario_file(name, text).string(), lo);
-  for (const auto& d : r.diagnostics.all()) diags += dsl::format_text(r.sources, d);
+  dsl::LoadResult r = s.text(test::scratch("verdict_src_" + name), name, text);
+  diags += test::diagnostics(r);
   return r;
 }
 
 struct Outcome {
+  fs::path dir;
   runtime::RunResult result;
   nlohmann::json summary;
   const runtime::VerdictCheck* check(const std::string& name, const std::string& subject = "") const {
@@ -87,11 +51,12 @@ Outcome run(const std::string& name, const std::string& text, double record = 0.
   std::string diags;
   const dsl::LoadResult r = load(s, name, text, diags);
   EXPECT_EQ(r.diagnostics.error_count(), 0u) << diags;
-  runtime::Simulation sim(runtime::compile(r.doc, &r.sources, s.manifests), s.factories());
+  runtime::Simulation sim = s.simulation(r);
   runtime::RunOptions o;
   o.record_interval = record;
-  o.output_dir = (fs::temp_directory_path() / ("scn_verdict_" + name)).string();
+  o.output_dir = test::scratch("verdict_" + name).string();
   Outcome out;
+  out.dir = o.output_dir;
   out.result = sim.run(o);
   EXPECT_TRUE(out.result.ok) << out.result.error;
   std::ifstream f(fs::path(o.output_dir) / "summary.json");
@@ -149,7 +114,7 @@ TEST(Verdict, LiftOffDafAgainstClosedForm) {
   EXPECT_NEAR(daf->margin, (1.3 - daf->value) / 1.3, 1e-12);
   // Time of the peak: a quarter period after the tension first reached W.
   const double t_lift = [&] {
-    std::ifstream f(fs::temp_directory_path() / "scn_verdict_liftoff" / "timeseries.csv");
+    std::ifstream f(r.dir / "timeseries.csv");
     std::string line, cell;
     std::getline(f, line);
     std::stringstream h(line);
@@ -449,8 +414,14 @@ int cli(const std::string& args) {
   return WEXITSTATUS(status);
 }
 
+fs::path scenario_file(const std::string& name, const std::string& text) {
+  const fs::path file = test::scratch("verdict_cli_src_" + name) / (name + ".scn");
+  std::ofstream(file) << text;
+  return file;
+}
+
 TEST(Verdict, ExitCodes) {
-  const fs::path out = fs::temp_directory_path() / "scn_verdict_cli";
+  const fs::path out = test::scratch("verdict_cli");
   EXPECT_EQ(cli("run -q " + scenario_file("cli_pass", kLiftOff).string() + " -o " + out.string() + "/pass"), 0);
   const std::string fail = replace(kLiftOff, "SWL = 80 tf", "SWL = 55 tf");
   EXPECT_EQ(cli("run -q " + scenario_file("cli_fail", fail).string() + " -o " + out.string() + "/fail"), 3);
