@@ -41,6 +41,12 @@ Settings::Value num(double v) {
   x.number = v;
   return x;
 }
+Settings::Value sym(std::string text) {
+  Settings::Value x;
+  x.kind = plugin::ValueKind::symbol;
+  x.text = std::move(text);
+  return x;
+}
 Settings::Value point(mbd::BodyRef b, Vec3 p) {
   Settings::Value x;
   x.kind = plugin::ValueKind::reference;
@@ -278,6 +284,7 @@ TEST(JointActor, ReachesItsTargetAndHoldsIt) {
   Settings s;
   s.set("rate", num(0.2));
   s.set("target", num(0.5));
+  s.set("mode", sym("servo"));
   auto b = registry().create_actor("joint", w, joint_target(), s);
   Eigen::VectorXd x = w.initial_state();
   x(0) = 1.2;  // start below the target; the actor moves towards it whatever the sign of rate
@@ -302,6 +309,7 @@ TEST(JointActor, TracksAVelocitySetpoint) {
   add(w, "gravity", "G", {}, {});
   Settings s;
   s.set("rate", num(-0.1));
+  s.set("mode", sym("servo"));
   auto b = registry().create_actor("joint", w, joint_target(), s);
   Eigen::VectorXd x = w.initial_state();
   x(0) = M_PI / 2;
