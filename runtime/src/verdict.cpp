@@ -147,6 +147,15 @@ struct VerdictObserver::State {
   };
   std::vector<Gap> gaps;
 
+  struct Drive {  // a joint drive (max_torque / max_force) or a winch (max_line_pull)
+    std::string name, unit;
+    int mb = -1, joint = -1;
+    const mbd::Wire* winch = nullptr;
+    double capacity = kInf;
+    Extreme effort;
+  };
+  std::vector<Drive> drives;
+
   bool has_load = false;
   std::string load_name;
   mbd::BodyRef load;
@@ -166,7 +175,7 @@ struct VerdictObserver::State {
     double t = -1;
     bool valid = false, hanging = true;
     double tilt = 0;
-    std::vector<double> hooks, slings, gaps, speeds;
+    std::vector<double> hooks, slings, gaps, speeds, efforts;
     std::vector<char> slack;
   };
   Snapshot pending, next;
@@ -273,7 +282,19 @@ VerdictObserver::VerdictObserver(const RunSpec& spec, const Plant& plant) : s_(s
     gap.min = number(c.settings, plugin::clearance_settings(), "min", 0.0);
     s.gaps.push_back(std::move(gap));
   }
+  // Drive capacities (the joints' max_torque / max_force, the winches' max_line_pull).
+  const mbd::World& world = plant.world;
+  for (int mb = 0; mb < world.num_multibodies(); ++mb) {
+    const mbd::Model& m = world.model(mb);
+    for (int j = 0; j < m.num_bodies(); ++j)
+      if (m.joint_nq(j) == 1 && std::isfinite(m.max_effort(j)))
+        s.drives.push_back({m.joint_name(j), m.joint_type(j) == mbd::JointType::prismatic ? "N" : "N.m", mb, j, nullptr,
+                            m.max_effort(j), {}});
+  }
+  for (const auto& [name, w] : plant.wires)
+    if (std::isfinite(w->params().max_line_pull)) s.drives.push_back({name, "N", -1, -1, w, w->params().max_line_pull, {}});
   for (State::Snapshot* x : {&s.pending, &s.next}) {
+    x->efforts.resize(s.drives.size());
     x->hooks.resize(s.hoists.size());
     x->slings.resize(s.slings.size());
     x->gaps.resize(s.gaps.size());
@@ -295,6 +316,8 @@ void VerdictObserver::State::sample(double t, Snapshot& out) const {
   for (std::size_t i = 0; i < gaps.size(); ++i) out.gaps[i] = distance_lower_bound(w, gaps[i].sa, gaps[i].sb);
   for (std::size_t i = 0; i < bodies.size(); ++i) out.speeds[i] = w.point_velocity(bodies[i].body, mbd::Vec3::Zero()).norm();
   for (std::size_t i = 0; i < wires.size(); ++i) out.slack[i] = wires[i].wire->slack() ? 1 : 0;
+  for (std::size_t i = 0; i < drives.size(); ++i)
+    out.efforts[i] = std::abs(drives[i].winch != nullptr ? drives[i].winch->line_pull() : w.joint_effort(drives[i].mb, drives[i].joint));
 }
 
 void VerdictObserver::State::commit(const Snapshot& x) {
@@ -344,6 +367,7 @@ void VerdictObserver::State::commit(const Snapshot& x) {
     }
   }
   if (has_load) tilt.max(x.tilt, t);
+  for (std::size_t i = 0; i < drives.size(); ++i) drives[i].effort.max(x.efforts[i], t);
   for (std::size_t i = 0; i < gaps.size(); ++i) gaps[i].distance.min(x.gaps[i], t);
   // Built-in watches: slack onsets, speed jumps.
   for (std::size_t i = 0; i < wires.size(); ++i) {
@@ -408,6 +432,9 @@ Verdict VerdictObserver::finish(double end_time) {
     if (sl.over_mbl >= 0)
       v.warnings.push_back({"over_mbl", sl.name, sl.over_mbl, "tension above the MBL (" + text(sl.mbl) + " N)"});
   }
+  for (const auto& d : s.drives)
+    if (d.effort.seen)
+      check(d.winch != nullptr ? "winch line pull" : "joint effort", d.name, d.effort.value, d.capacity, d.unit, d.effort.time, true);
   for (const auto& gap : s.gaps)
     if (gap.distance.seen) check("clearance", gap.a + " - " + gap.b, gap.distance.value, gap.min, "m", gap.distance.time, false);
   if (!s.hoists.empty() && !s.daf_given && s.daf_below_table)

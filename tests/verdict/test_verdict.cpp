@@ -366,6 +366,54 @@ stop when all done
 }
 
 // ---------------------------------------------------------------------------------------
+// Drive efforts: a 100 kg arm (COM 1 m out) held horizontal needs m g d = 980.7 N.m; a 2 t
+// block on two parts of wire pulls W/2 on the lead line (sheave efficiency 1).
+const char* kDrives = R"(
+gravity = [0, 0, -9.80665] m/s^2
+integrator rk4 { step = 1 ms }
+body Base { fixed = true  point top = [0, 0, 10] m }
+body Arm { mass = 100 kg  shape = box(2 m, 0.1 m, 0.1 m)  com = [1, 0, 0] m }
+joint J { kind = revolute  parent = Base  child = Arm  axis = [0, -1, 0]  origin = [0, 0, 20] m  max_torque = TORQUE }
+body Block { mass = 2000 kg  shape = box(2 m, 2 m, 1 m)  point hook = [0, 0, 0.5] m }
+wire W { from = Base.top  to = Block.hook  length = 5 m  EA = 100 MN  parts = 2  max_line_pull = 20 kN }
+force gravity G { }
+action HoldJ { start at 0 s  do joint J rate = 0 deg/s, ki = 0  until elapsed 0.5 s }
+stop when all done
+)";
+
+TEST(Verdict, DriveEffortsWithinCapacity) {
+  const Outcome r = run("drives_pass", replace(kDrives, "TORQUE", "2 kN.m"));
+  const auto* j = r.check("joint effort", "J");
+  ASSERT_NE(j, nullptr);
+  EXPECT_NEAR(j->value, 100 * kG * 1.0, 1e-3 * 100 * kG);
+  EXPECT_DOUBLE_EQ(j->limit, 2000);
+  EXPECT_EQ(j->unit, "N.m");
+  EXPECT_EQ(j->status, "PASS");
+  const auto* w = r.check("winch line pull", "W");
+  ASSERT_NE(w, nullptr);
+  EXPECT_NEAR(w->value, 2000 * kG / 2, 1e-3 * 2000 * kG);
+  EXPECT_EQ(w->status, "PASS");
+}
+
+TEST(Verdict, DriveOverCapacity) {
+  Shipped s;
+  std::string diags;
+  const dsl::LoadResult l = load(s, "drives_fail", replace(kDrives, "TORQUE", "900 N.m"), diags);
+  ASSERT_EQ(l.diagnostics.error_count(), 0u) << diags;
+  runtime::Simulation sim = s.simulation(l);
+  runtime::RunOptions o;
+  const runtime::RunResult r = sim.run(o);
+  bool found = false;
+  for (const auto& c : r.verdict.checks)
+    if (c.name == "joint effort" && c.subject == "J") {
+      found = true;
+      EXPECT_GE(c.value, 900 * (1 - 1e-9));
+      EXPECT_LE(c.margin, 1e-9);
+    }
+  EXPECT_TRUE(found);
+}
+
+// ---------------------------------------------------------------------------------------
 TEST(Verdict, DesignDafTable) {
   // DNV-ST-N001 / Noble Denton 0027/ND, in air (REFERENCES.md).
   using plugin::LiftClass;
