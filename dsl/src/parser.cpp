@@ -7,6 +7,8 @@
 #include <boost/spirit/home/x3.hpp>
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <type_traits>
@@ -50,6 +52,33 @@ struct NestGen {
 };
 constexpr NestGen nest{};
 
+}  // namespace
+}  // namespace scn::dsl
+
+// What an expectation names when it fails. X3 names a rule by its label and a literal by its
+// text, but anything else by its C++ type name; these name a nesting, a list and a sequence by
+// their first element, so every "expected ..." message reads as language.
+namespace boost::spirit::x3 {
+template <class Subject>
+struct get_info<scn::dsl::NestDirective<Subject>> {
+  using result_type = std::string;
+  std::string operator()(const scn::dsl::NestDirective<Subject>& p) const { return what(p.subject); }
+};
+template <class Left, class Right>
+struct get_info<list<Left, Right>> {
+  using result_type = std::string;
+  std::string operator()(const list<Left, Right>& p) const { return what(p.left); }
+};
+template <class Left, class Right>
+struct get_info<sequence<Left, Right>> {
+  using result_type = std::string;
+  std::string operator()(const sequence<Left, Right>& p) const { return what(p.left); }
+};
+}  // namespace boost::spirit::x3
+
+namespace scn::dsl {
+namespace {
+
 // Skips blanks and `#` comments starting at `p`.
 const char* skip_blank(const char* p, const char* end) {
   while (p != end) {
@@ -80,6 +109,7 @@ struct Locate {
 // Character sets are written out: Spirit's `standard` classes (space, alnum, …) assert on a
 // byte >= 0x80, which a UTF-8 title or a stray byte puts in front of them.
 const auto blank = x3::char_(" \t\r\n\f\v");
+const auto hblank = x3::char_(" \t");  // within a line
 const auto skipper = blank | (x3::lit('#') >> *(x3::char_ - x3::eol));
 const auto idchar = x3::char_("a-zA-Z0-9_");
 
@@ -97,8 +127,46 @@ auto kw(const char* k) { return x3::lexeme[x3::lit(k) >> !idchar]; }
 auto kws(const char* k) { return x3::lexeme[x3::string(k) >> !idchar]; }
 
 const auto name_chars = x3::lexeme[x3::char_("a-zA-Z_") >> *x3::char_("a-zA-Z0-9_")];
-// A number never starts with a letter: double_ alone would accept `inf` and `nan`.
-const auto number_value = x3::lexeme[&(x3::char_("0-9") | (x3::lit('.') >> x3::char_("0-9"))) >> x3::double_];
+// The value of a number's text, correctly rounded. Beyond the range of a double it is +inf
+// (or 0 when too small), which the resolver reports at the number as out of range.
+double number_from_text(std::string_view s) {
+  double v = 0;
+  const char* const end = s.data() + s.size();
+  if (std::from_chars(s.data(), end, v).ec == std::errc()) return v;
+  // Out of range: the decimal exponent of the leading digit tells overflow from underflow.
+  long magnitude = 0;
+  bool point = false, nonzero = false;
+  const char* p = s.data();
+  for (; p != end && *p != 'e' && *p != 'E'; ++p) {
+    if (*p == '.') {
+      point = true;
+    } else if (*p != '0' || nonzero) {
+      nonzero = true;
+      if (!point) ++magnitude;
+    } else if (point) {
+      --magnitude;
+    }
+  }
+  long exponent = 0;
+  if (p != end) {
+    ++p;
+    const bool negative = p != end && *p == '-';
+    if (p != end && (*p == '-' || *p == '+')) ++p;
+    for (; p != end; ++p) exponent = std::min(exponent * 10 + (*p - '0'), 100000L);
+    if (negative) exponent = -exponent;
+  }
+  return magnitude + exponent > 0 ? HUGE_VAL : 0.0;
+}
+auto set_number = [](auto& ctx) {
+  const auto& r = x3::_attr(ctx);
+  x3::_val(ctx) = number_from_text(std::string_view(&*r.begin(), static_cast<std::size_t>(r.end() - r.begin())));
+};
+const auto digits = +x3::char_("0-9");
+// A number never starts with a letter (no `inf`, no `nan`): digits [. digits] or . digits,
+// then an optional exponent.
+const auto number_text =
+    x3::raw[x3::lexeme[((digits >> -('.' >> *x3::char_("0-9"))) | ('.' >> digits)) >>
+                       -(x3::char_("eE") >> -x3::char_("+-") >> digits)]];
 
 const auto usym = +x3::char_("a-zA-Z_");
 const auto uexp = x3::lit('^') >> -x3::lit('-') >> +x3::char_("0-9");
@@ -130,6 +198,7 @@ SCN_RULE(string_lit, ast::StringLit, "string")
 SCN_RULE(dotted_text, std::string, "module name")
 SCN_RULE(unit_text, std::string, "unit")
 SCN_RULE(unit_suffix, std::string, "unit")
+SCN_RULE(number_value, double, "number")
 SCN_RULE(number, ast::Number, "number")
 SCN_RULE(ref, ast::Ref, "name")
 SCN_RULE(all_done, ast::Ref, "all done")
@@ -170,6 +239,8 @@ SCN_RULE(trigger_or_tail, ast::TriggerOp, "trigger")
 SCN_RULE(trigger, ast::TriggerExpr, "trigger (at <time>, after <action>, <guard>)")
 SCN_RULE(start_clause, ast::StartClause, "start")
 SCN_RULE(expr_clause, ast::ExprClause, "clause")
+SCN_RULE(actor_kind, ast::Ident, "an actor kind after 'do' (e.g. 'do joint J1 rate = 1 deg/s', 'do normal')")
+SCN_RULE(action_names, std::vector<ast::Ident>, "action name")
 SCN_RULE(do_clause, ast::DoClause, "do")
 SCN_RULE(clause, ast::Clause, "clause")
 SCN_RULE(action_close, x3::unused_type, "a clause (start, interval, do, until) or '}'")
@@ -197,8 +268,9 @@ const auto unit_text_def = x3::raw[!keyword >> usym >> -uexp >> *(usep >> usym >
 // A unit directly follows its number on the same line; `x = 1e-6 atol = 1` must not read
 // `atol` as a unit, hence the look-ahead for `=` (but `==` is a comparison).
 const auto unit_suffix_def =
-    x3::no_skip[(x3::omit[*x3::blank] >> unit_text >> !(*x3::blank >> '=' >> !x3::lit('='))) |
+    x3::no_skip[(x3::omit[*hblank] >> unit_text >> !(*hblank >> '=' >> !x3::lit('='))) |
                 x3::attr(std::string())];
+const auto number_value_def = number_text[set_number];
 const auto number_def = number_value >> unit_suffix;
 const auto ref_def = free_name >> *('.' >> name_str);
 const auto all_done_def =
@@ -249,13 +321,19 @@ const auto trigger_or_tail_def = x3::char_('|') > trigger_and;
 const auto trigger_def = trigger_and >> *trigger_or_tail;
 const auto start_clause_def = kws("start") > trigger;
 const auto expr_clause_def = (kws("interval") > arith) | (kws("until") > expr);
-const auto do_clause_def = kw("do") > ident >> -ref >> *(property >> -x3::lit(','));
+const auto actor_kind_def = ident;
+const auto action_names_def = ident % ',';
+// The target is a name not followed by `=`: in `do joint rate = 1 deg/s` the target is missing
+// (the resolver says so) rather than `rate`. The look-ahead comes first, so that a failed try
+// leaves no name behind in the attribute.
+const auto do_clause_def =
+    kw("do") > actor_kind >> -(&(ref >> !('=' >> !x3::lit('='))) >> ref) >> *(property >> -x3::lit(','));
 const auto clause_def = start_clause | expr_clause | do_clause;
 const auto action_close_def = x3::lit('}');
 const auto action_decl_def = kw("action") > ident > -string_text > '{' > *clause > action_close;
 const auto when_kw_def = kw("when");
 const auto guard_decl_def = kw("guard") > ident > when_kw > expr > -(kw("hold") > arith) >
-                            -(kw("interrupt") > (ident % ','));
+                            -(kw("interrupt") > action_names);
 const auto stop_decl_def = kws("stop") > when_kw > expr;
 // sea { … } and air { … }: settings, models called with keyword arguments, wave probes.
 const auto model_call_def = ident >> '(' >> &((ident >> '=' >> !x3::lit('=')) | ')') > -(property % ',') > ')';
@@ -268,6 +346,8 @@ const auto env_block_def = (kws("sea") | kws("air")) >> '{' > *env_item > env_cl
 const auto statement_def = import_stmt | named_value | template_decl | instance_decl |
                            action_decl | guard_decl | stop_decl | env_block | property | block;
 
+// Two lists: one BOOST_SPIRIT_DEFINE takes at most 64 rules.
+BOOST_SPIRIT_DEFINE(number_value, actor_kind, action_names)
 BOOST_SPIRIT_DEFINE(ident, name_str, free_name, string_text, string_lit, dotted_text, unit_text, unit_suffix, number, ref, all_done, call,
                     vector, primary, factor, unary_minus, unary_elapsed, unary_not, mul_tail, term,
                     add_tail, arith, rel_tail, relation, not_expr, and_tail, and_expr, or_tail,
@@ -320,6 +400,14 @@ const char* recover(const char* stmt_start, const char* p, const char* base, con
   return end;
 }
 
+// An expectation's name as the user reads it; a C++ type name (a parser without a label)
+// never reaches the message.
+std::string expected_what(const std::string& which) {
+  const bool type_name = which.find("boost") != std::string::npos || which.find("spirit") != std::string::npos ||
+                         (which.size() > 1 && which[0] == 'N' && std::isdigit(static_cast<unsigned char>(which[1])));
+  return type_name ? "a continuation of the statement" : which;
+}
+
 std::string too_deep_message() {
   return "nesting deeper than " + std::to_string(kMaxNesting) +
          " levels (parentheses, brackets, 'not', unary '-', trigger groups or blocks); "
@@ -351,7 +439,7 @@ ast::File parse_file(std::string_view text, int file_index, Diagnostics& diags) 
                 "stop or a model block), found " + token_at(it, end);
     } catch (const x3::expectation_failure<const char*>& e) {
       fail_at = skip_blank(e.where(), end);
-      message = "expected " + e.which() + ", found " + token_at(fail_at, end);
+      message = "expected " + expected_what(e.which()) + ", found " + token_at(fail_at, end);
     } catch (const TooDeep& e) {
       fail_at = skip_blank(e.where, end);
       message = too_deep_message();
@@ -374,7 +462,7 @@ bool parse_expression(std::string_view text, ast::Expr& out, std::string& error)
     if (ok && skip_blank(it, end) == end) return true;
     error = "unexpected " + token_at(skip_blank(it, end), end);
   } catch (const x3::expectation_failure<const char*>& e) {
-    error = "expected " + e.which() + ", found " + token_at(e.where(), end);
+    error = "expected " + expected_what(e.which()) + ", found " + token_at(e.where(), end);
   } catch (const TooDeep&) {
     error = too_deep_message();
   }

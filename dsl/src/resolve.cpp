@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -165,6 +166,7 @@ class Resolver {
   std::optional<Vec3> vec3(int file, const ast::Expr& e, const Scope& scope, Dimension want,
                            const std::string& what);
   std::vector<std::string> entity_names() const;
+  std::string names_of_kind(TargetKind kind) const;
   // Splits `GC1.trolley.position` into entity + rest (longest prefix naming an entity).
   bool split_entity(const std::string& path, std::string& entity, std::string& rest) const;
 
@@ -177,6 +179,10 @@ class Resolver {
   std::vector<Unit> units_files_;
   std::set<std::string> loaded_;
   std::map<std::string, std::size_t> param_index_;
+  // Every `param` of every file (first declaration) and those whose declaration was read, so a
+  // parameter used above its definition is named as such.
+  std::map<std::string, SourceLoc> param_decls_;
+  std::set<std::string> params_read_;
   std::map<std::string, std::pair<int, const ast::TemplateDecl*>> templates_;
   std::map<std::string, Entity> entities_;
   std::map<std::string, SourceLoc> unit_decls_;
@@ -299,6 +305,19 @@ std::string Resolver::symbol_path(const ast::Ref& r) const {
   return s;
 }
 
+// "; joints in the model: J1, Luff" (at most five), or nothing when there is none.
+std::string Resolver::names_of_kind(TargetKind kind) const {
+  const EntityKind want = kind == TargetKind::joint ? EntityKind::joint
+                          : kind == TargetKind::wire ? EntityKind::wire
+                                                     : EntityKind::body;
+  std::string out;
+  int n = 0;
+  for (const auto& [k, v] : entities_)
+    if (v.kind == want && n++ < 5) out += (out.empty() ? "" : ", ") + k;
+  if (out.empty()) return out;
+  return "; " + std::string(plugin::to_string(kind)) + "s in the model: " + out + (n > 5 ? ", ..." : "");
+}
+
 std::vector<std::string> Resolver::entity_names() const {
   std::vector<std::string> names;
   for (const auto& [k, v] : entities_) names.push_back(k);
@@ -376,6 +395,10 @@ std::optional<Vec3> Resolver::vec3(int file, const ast::Expr& e, const Scope& sc
 std::optional<Quantity> Resolver::unit_value(const std::string& unit, SourceLoc at) {
   UnitParseError err{};
   if (auto q = units_.parse(unit, &err)) return q;
+  if (!err.reason.empty()) {
+    diags_.error("L18", {at.file, at.offset + err.offset}, err.reason);
+    return std::nullopt;
+  }
   std::string hint;
   if (param_index_.count(err.symbol)) {
     hint = "'" + err.symbol + "' is a parameter: write '* " + err.symbol + "' to multiply by it";
@@ -392,6 +415,11 @@ Value Resolver::eval_number(int file, const ast::Number& n) {
   v.loc = loc(file, n);
   v.kind = Value::Kind::quantity;
   v.si = n.value;
+  if (!std::isfinite(n.value)) {
+    diags_.error("L18", v.loc, "number out of range: larger than 1.8e308", "write it with a larger unit or rescale the model");
+    v.kind = Value::Kind::invalid;
+    return v;
+  }
   if (n.unit.empty()) {
     v.bare = true;
     return v;
@@ -424,7 +452,14 @@ Value Resolver::combine(const std::string& op, Value a, Value b, SourceLoc at) {
   r.kind = Value::Kind::quantity;
   if (op == "*" || op == "/") {
     r.si = op == "*" ? a.si * b.si : a.si / b.si;
-    r.dim = op == "*" ? a.dim * b.dim : a.dim / b.dim;
+    const auto dim = dimension_product(a.dim, b.dim, op == "*" ? 1 : -1);
+    if (!dim) {
+      diags_.error("L18", at, "unit exponent out of range: a dimension's exponent must stay within +-" +
+                                  std::to_string(kMaxUnitExponent));
+      r.kind = Value::Kind::invalid;
+      return r;
+    }
+    r.dim = *dim;
     r.bare = a.bare && b.bare;
     if (!std::isfinite(r.si)) {
       diags_.error("L18", at, op == "/" && b.si == 0 ? "division by zero: the value is not a finite number"
@@ -487,6 +522,12 @@ Value Resolver::eval(int file, const ast::Operand& o, const Scope& scope) {
           v.dim = p.dim;
           return v;
         }
+        if (const auto it = r.param_decls_.find(ref.head); it != r.param_decls_.end()) {
+          if (!r.params_read_.count(ref.head))
+            r.diags_.error("L02", v.loc, "parameter '" + ref.head + "' is used before it is defined (at " + r.where(it->second) + ")",
+                           "move 'param " + ref.head + "' above its first use");
+          return v;  // invalid: used too early, or its own definition has an error
+        }
       }
       v.kind = Value::Kind::symbol;
       v.text = r.qualify(ref.head, scope);
@@ -542,10 +583,12 @@ Value Resolver::eval(int file, const ast::Operand& o, const Scope& scope) {
       Value x = r.eval(file, u.get().operand, scope);
       if (u.get().op == "-" && x.kind == Value::Kind::quantity) {
         x.si = -x.si;
+        x.loc = {file, u.get().offset};  // a message about the value points at its sign
         return x;
       }
       if (u.get().op == "-" && x.kind == Value::Kind::vector) {
         for (auto& i : x.items) i = -i;
+        x.loc = {file, u.get().offset};
         return x;
       }
       if (x.kind != Value::Kind::invalid)
@@ -847,6 +890,10 @@ std::optional<Expr> Resolver::cond(int file, const ast::Operand& o, const Scope&
                                             : "dimension mismatch: elapsed needs a constant time (s), got " + describe(x->dim));
           return std::nullopt;
         }
+        if (x->value < 0) {
+          r.diags_.error("L07", x->loc, "elapsed needs a time >= 0 s, got " + fmt_num(x->value) + " s");
+          return std::nullopt;
+        }
         e.op = Expr::Op::elapsed;
         e.value = x->value;
         e.dim = d::time;
@@ -884,6 +931,7 @@ void Resolver::declare_unit(int file, const ast::NamedValue& nv) {
 void Resolver::declare_param(int file, const ast::NamedValue& nv) {
   const SourceLoc at = loc(file, nv.name);
   const std::string& name = nv.name.name;
+  params_read_.insert(name);
   if (const auto it = param_index_.find(name); it != param_index_.end()) {
     diags_.error("L03", at, "duplicate parameter '" + name + "' (first defined at " +
                                 where(doc_.parameters[it->second].loc) + ")");
@@ -1124,9 +1172,10 @@ void Resolver::body_block(int file, const ast::Block& b, const Scope& scope, con
     if (s.kind == ShapeKind::cylinder) s.size = {v.args[0].si, v.args[0].si, v.args[1].si};
     if (s.kind == ShapeKind::sphere) s.size = {v.args[0].si, v.args[0].si, v.args[0].si};
   };
-  bool has_mass = false;
+  bool has_mass = false, mass_given = false;
   properties(diags_, file, b, {"mass", "density", "com", "inertia", "products", "shape", "display", "fixed"},
              "body '" + name + "'", [&](const std::string& key, const ast::Property& p) {
+               mass_given = mass_given || key == "mass" || key == "density";
                const Value v = eval(file, p.value, scope);
                if (v.kind == Value::Kind::invalid) return;
                if (key == "mass") {
@@ -1177,6 +1226,9 @@ void Resolver::body_block(int file, const ast::Block& b, const Scope& scope, con
     if (volume <= 0) diags_.error("L04", mass_loc, "density needs a shape to give the volume");
     body.mass = *density * volume;
   }
+  if (!body.fixed && !mass_given)
+    diags_.error("L04", body.loc, "body '" + name + "' moves but has no mass",
+                 "give it 'mass = ...' (or 'density = ...' with a shape), or 'fixed = true'");
   if (!body.fixed && body.mass <= 0 && (has_mass || density))
     diags_.error("L17", mass_loc, "inertia is not physical: body '" + name + "' has mass " + fmt_num(body.mass) + " kg");
   if (diag) {
@@ -1314,9 +1366,15 @@ void Resolver::wire_block(int file, const ast::Block& b, const Scope& scope, con
                    if (v.si <= 0) diags_.error("L07", v.loc, "wire length must be > 0 (got " + fmt_num(v.si) + " m)");
                  }
                } else if (key == "EA") {
-                 if (expect_dim(v, d::force, "EA (axial stiffness, e.g. in MN)")) w.ea = v.si;
+                 if (expect_dim(v, d::force, "EA (axial stiffness, e.g. in MN)")) {
+                   w.ea = v.si;
+                   if (v.si <= 0) diags_.error("L07", v.loc, "EA must be > 0 (got " + fmt_num(v.si) + " N)");
+                 }
                } else if (key == "damping") {
-                 if (expect_dim(v, d::damping, "wire damping")) w.damping = v.si;
+                 if (expect_dim(v, d::damping, "wire damping")) {
+                   w.damping = v.si;
+                   if (v.si < 0) diags_.error("L07", v.loc, "wire damping must be >= 0 (got " + fmt_num(v.si) + " N.s/m)");
+                 }
                } else if (key == "type") {
                  if (v.kind == Value::Kind::symbol && (v.text == "wire" || v.text == "spring"))
                    w.type = v.text == "wire" ? WireType::wire : WireType::spring;
@@ -1325,6 +1383,9 @@ void Resolver::wire_block(int file, const ast::Block& b, const Scope& scope, con
                } else if (key == "parts") {
                  if (v.kind != Value::Kind::quantity || !v.dim.dimensionless() || v.si < 1 || std::floor(v.si) != v.si)
                    diags_.error("L08", v.loc, "parts must be a whole number >= 1");
+                 else if (v.si > std::numeric_limits<int>::max())
+                   diags_.error("L18", v.loc, "integer out of range: parts = " + fmt_num(v.si) + " is larger than " +
+                                                  std::to_string(std::numeric_limits<int>::max()));
                  else
                    w.parts = static_cast<int>(v.si);
                }
@@ -1371,7 +1432,8 @@ void Resolver::force_block(int file, const ast::Block& b, const Scope& scope) {
     if (spec.required && !given.count(spec.name))
       diags_.error("L04", f.loc, "force module '" + f.kind + "' needs setting '" + spec.name + "'");
   if (m->target != TargetKind::none && f.target.empty())
-    diags_.error("L04", f.loc, "force module '" + f.kind + "' needs a target " + plugin::to_string(m->target));
+    diags_.error("L04", f.loc, "force module '" + f.name + "' (" + f.kind + ") needs a target " + plugin::to_string(m->target),
+                 "add 'target = <" + std::string(plugin::to_string(m->target)) + ">' to its block" + names_of_kind(m->target));
   doc_.model.forces.push_back(std::move(f));
 }
 
@@ -1537,6 +1599,10 @@ std::optional<Trigger> Resolver::trigger(int file, const ast::TriggerOperand& t)
       tr.loc = {file, a.offset};
       const Value v = r.eval(file, a.time, Scope{});
       if (v.kind == Value::Kind::invalid || !r.expect_dim(v, d::time, "'at'")) return std::nullopt;
+      if (v.si < 0) {
+        r.diags_.error("L07", v.loc, "a start time must be >= 0 s (the scenario starts at t = 0), got " + fmt_num(v.si) + " s");
+        return std::nullopt;
+      }
       tr.time = v.si;
       return tr;
     }
@@ -1609,7 +1675,11 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
       Dimension coord = d::none;
       if (m->target != TargetKind::none) {
         if (!dc->target) {
-          diags_.error("L04", loc(file, dc->kind), "a " + act.actor_kind + " actor needs a target " + plugin::to_string(m->target));
+          const std::string target = plugin::to_string(m->target);
+          diags_.error("L04", loc(file, dc->kind),
+                       "action '" + act.id + "': the " + act.actor_kind + " actor needs a target " + target,
+                       "write the " + target + "'s name after the kind: 'do " + act.actor_kind + " <" + target +
+                           "> ...'" + names_of_kind(m->target));
           continue;
         }
         act.target = symbol_path(*dc->target);
@@ -1694,7 +1764,10 @@ void Resolver::guard(int file, const ast::GuardDecl& g) {
   }
   if (g.hold) {
     const Value v = eval(file, *g.hold, Scope{});
-    if (v.kind != Value::Kind::invalid && expect_dim(v, d::time, "hold")) gd.hold = v.si;
+    if (v.kind != Value::Kind::invalid && expect_dim(v, d::time, "hold")) {
+      if (v.si < 0) diags_.error("L07", v.loc, "hold must be >= 0 s, got " + fmt_num(v.si) + " s");
+      gd.hold = v.si;
+    }
   }
   for (const auto& i : g.interrupts) {
     gd.interrupts.push_back(i.name);
@@ -1957,6 +2030,10 @@ void Resolver::resolve() {
   for (const auto& u : units_files_)
     for (const auto& st : u.ast.statements)
       if (const auto* nv = boost::get<ast::NamedValue>(&st); nv && nv->keyword == "unit") declare_unit(u.file, *nv);
+  for (const auto& u : units_files_)
+    for (const auto& st : u.ast.statements)
+      if (const auto* nv = boost::get<ast::NamedValue>(&st); nv && nv->keyword == "param")
+        param_decls_.emplace(nv->name.name, loc(u.file, nv->name));
   for (const auto& u : units_files_)
     for (const auto& st : u.ast.statements) {
       if (const auto* nv = boost::get<ast::NamedValue>(&st); nv && nv->keyword == "param") declare_param(u.file, *nv);

@@ -1,5 +1,7 @@
 #include "scn/dsl/units.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 
@@ -42,6 +44,18 @@ UnitTable::UnitTable() {
   add("g0", {g0, d::acceleration});  // standard gravity as a unit: 1 g0
 }
 
+std::optional<Dimension> dimension_product(Dimension a, Dimension b, int n) {
+  bool ok = true;
+  const auto exp = [&](std::int8_t x, std::int8_t y) {
+    const long r = x + static_cast<long>(y) * n;
+    ok = ok && r >= -kMaxUnitExponent && r <= kMaxUnitExponent;
+    return static_cast<std::int8_t>(ok ? r : 0);
+  };
+  const Dimension out{exp(a.length, b.length), exp(a.mass, b.mass), exp(a.time, b.time), exp(a.angle, b.angle)};
+  if (!ok) return std::nullopt;
+  return out;
+}
+
 std::optional<Quantity> UnitTable::parse(const std::string& text, UnitParseError* error) const {
   // factor {('/' | '.' | '·') factor}, factor = symbol ['^' ['-'] digits]
   Quantity q{1.0, {}};
@@ -59,18 +73,35 @@ std::optional<Quantity> UnitTable::parse(const std::string& text, UnitParseError
         e_sign = -1;
         ++i;
       }
+      const std::size_t digits = i;
       int e = 0;
-      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) e = e * 10 + (text[i++] - '0');
+      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
+        e = std::min(e * 10 + (text[i++] - '0'), 100000);  // saturates: never overflows an int
       exponent = e_sign * e;
+      if (e > kMaxUnitExponent) {
+        if (error)
+          *error = {sym, digits,
+                    "unit exponent out of range: " + text.substr(start, i - start) + " (at most " +
+                        std::to_string(kMaxUnitExponent) + " in magnitude)"};
+        return std::nullopt;
+      }
     }
     const auto it = units_.find(sym);
     if (it == units_.end()) {
-      if (error) *error = {sym, start};
+      if (error) *error = {sym, start, {}};
       return std::nullopt;
     }
     const int n = sign * exponent;
     q.si *= std::pow(it->second.si, n);
-    q.dim = q.dim * it->second.dim.pow(n);
+    const auto dim = dimension_product(q.dim, it->second.dim, n);
+    if (!dim) {
+      if (error)
+        *error = {sym, start,
+                  "unit exponent out of range: " + text + " (a dimension's exponent must stay within +-" +
+                      std::to_string(kMaxUnitExponent) + ")"};
+      return std::nullopt;
+    }
+    q.dim = *dim;
     if (i >= text.size()) break;
     if (text[i] == '/') {
       sign = -1;  // everything after '/' is in the denominator: N.s/m, m/s^2
@@ -80,7 +111,7 @@ std::optional<Quantity> UnitTable::parse(const std::string& text, UnitParseError
     } else if (text.compare(i, 2, "\xC2\xB7") == 0) {
       i += 2;
     } else {
-      if (error) *error = {text.substr(i), i};
+      if (error) *error = {text.substr(i), i, {}};
       return std::nullopt;
     }
   }

@@ -20,7 +20,14 @@ struct Quantity {
 struct UnitParseError {
   std::string symbol;   // the unknown symbol
   std::size_t offset;   // within the unit text
+  std::string reason;   // set when the symbols are known but the unit is not valid (an exponent)
 };
+
+// Dimension exponents are stored in 8 bits; the language keeps each within +-kMaxUnitExponent.
+inline constexpr int kMaxUnitExponent = 127;
+
+// a * b^n, or nothing when an exponent of the result leaves +-kMaxUnitExponent.
+std::optional<Dimension> dimension_product(Dimension a, Dimension b, int n);
 
 class UnitTable {
  public:
