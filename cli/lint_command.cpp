@@ -51,7 +51,8 @@ int lint(const LintOptions& options, std::ostream& out, std::ostream& err) {
     out << errors << " error(s), " << warnings << " warning(s)\n";
   }
   if (unreadable) return 2;
-  if (errors > 0 || (options.werror && warnings > 0)) return 1;
+  // A plug-in that failed to load (a kind registered twice, another ABI) is an error too.
+  if (errors > 0 || !plugins->report.ok() || (options.werror && warnings > 0)) return 1;
   return 0;
 }
 

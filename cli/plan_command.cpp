@@ -13,6 +13,10 @@ int plan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
   load.overrides = options.overrides;
   const auto plugins = load_plugins(options.plugin_path);
   print_report(plugins->report, err);
+  if (!plugins->report.ok()) {
+    err << "scn plan: a plug-in failed to load (above); no plan\n";
+    return 1;
+  }
   load.manifests = &plugins->manifests;
   const dsl::LoadResult r = dsl::load_file(options.file, load);
   if (r.unreadable) {

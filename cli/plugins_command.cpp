@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "plugin_support.hpp"
 #include "scn/dsl/text.hpp"
+#include "scn/dsl/units.hpp"
 
 namespace scn::cli {
 
@@ -25,8 +26,11 @@ const char* kind_name(plugin::ValueKind k) {
   return "?";
 }
 
+// The unit a user writes (N/m, N.m), not the SI base dimension.
 std::string dimension_text(const plugin::Dimension& d, bool per_coordinate) {
-  std::string s = d.str();
+  if (per_coordinate && d.length == 0 && d.mass == 0 && d.angle == 0 && d.time < 0)  // a rate: coordinate/s
+    return "coordinate/s" + (d.time == -1 ? std::string() : "^" + std::to_string(-d.time));
+  std::string s = dsl::unit_text(d);
   if (per_coordinate) s += d.dimensionless() ? " (coordinate)" : " × coordinate";
   return s;
 }
@@ -45,6 +49,7 @@ ordered_json settings_json(const std::vector<plugin::SettingSpec>& specs) {
     j["kind"] = kind_name(s.kind);
     if (s.kind == plugin::ValueKind::quantity || s.kind == plugin::ValueKind::vector3) {
       j["dimension"] = s.dimension.str();
+      j["unit"] = dsl::unit_text(s.dimension);
       j["per_coordinate"] = s.per_coordinate;
     }
     j["required"] = s.required;
@@ -61,7 +66,8 @@ ordered_json settings_json(const std::vector<plugin::SettingSpec>& specs) {
 ordered_json observables_json(const std::vector<plugin::ObservableSpec>& list) {
   ordered_json out = ordered_json::array();
   for (const auto& o : list)
-    out.push_back({{"name", o.name}, {"dimension", o.dimension.str()}, {"per_coordinate", o.per_coordinate},
+    out.push_back({{"name", o.name}, {"dimension", o.dimension.str()}, {"unit", dsl::unit_text(o.dimension)},
+                    {"per_coordinate", o.per_coordinate},
                    {"description", o.description}});
   return out;
 }

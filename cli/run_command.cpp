@@ -74,6 +74,10 @@ std::string seconds_text(double s) {
 int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   auto plugins = load_plugins(o.plugin_path);
   print_report(plugins->report, err);
+  if (!plugins->report.ok()) {
+    err << "scn: a plug-in failed to load (above); nothing was run (fix or remove it, see `scn plugins`)\n";
+    return 1;
+  }
 
   dsl::LoadOptions lo;
   lo.overrides = o.overrides;
@@ -89,6 +93,17 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   if (std::string why; !o.output_dir.empty() && !probe_output(o.output_dir, why)) {
     err << "scn: error: " << why << "; nothing was run (choose another folder with -o)\n";
     return 2;
+  }
+  if (!o.output_dir.empty()) {
+    // A stream left as .partial with no summary: the earlier run was killed before it finished.
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path d(o.output_dir);
+    if (!fs::exists(d / "summary.json", ec) &&
+        (fs::exists(d / "timeseries.csv.partial", ec) || fs::exists(d / "events.jsonl.partial", ec)))
+      err << "scn: note: '" << o.output_dir
+          << "' holds the partial results of an earlier run that did not finish (killed or crashed); "
+             "this run replaces them\n";
   }
 
   const plugin::Registry& reg = plugins->registry;

@@ -24,6 +24,17 @@ if(TARGET scn)
 endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/stdlib/ DESTINATION share/scn/stdlib)
 
+# The options that change the plug-in ABI (-march and friends set Eigen's alignment; EIGEN_*
+# defines), handed to plug-ins built with find_package(scn) + scn_add_plugin.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _scn_bt)
+separate_arguments(_scn_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_scn_bt}}")
+set(SCN_ABI_CXX_FLAGS "")
+foreach(_f IN LISTS _scn_flags)
+  if(_f MATCHES "^-march=|^-mtune=|^-mavx|^-msse|^-mfma|^-mno-|^-DEIGEN_")
+    list(APPEND SCN_ABI_CXX_FLAGS "${_f}")
+  endif()
+endforeach()
+
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/scnConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/scnConfig.cmake INSTALL_DESTINATION ${SCN_INSTALL_CMAKEDIR}
                               PATH_VARS SCN_INSTALL_PLUGINDIR)

@@ -11,6 +11,11 @@ function(scn_add_plugin name)
   target_link_libraries(${name} PRIVATE scn::plugin_api ${A_DEPS})
   set_target_properties(${name} PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                            POSITION_INDEPENDENT_CODE ON)
+  # Installed scn: its ABI-relevant options (-march=...), so that the plug-in's Eigen alignment
+  # matches (scn checks it when loading).
+  if(SCN_CXX_FLAGS)
+    target_compile_options(${name} PRIVATE ${SCN_CXX_FLAGS})
+  endif()
   # No STB_GNU_UNIQUE symbols: they would make the library impossible to unload.
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   # Static libraries linked in (scn_mbd, ...) stay private to the plug-in.
@@ -25,6 +30,9 @@ function(scn_add_plugin name)
     add_library(${name}_static STATIC ${A_SOURCES})
     target_link_libraries(${name}_static PUBLIC scn::plugin_api ${A_DEPS})
     target_compile_definitions(${name}_static PRIVATE SCN_PLUGIN_STATIC SCN_PLUGIN_NAME=${name})
+    if(SCN_CXX_FLAGS)
+      target_compile_options(${name}_static PRIVATE ${SCN_CXX_FLAGS})
+    endif()
     if(COMMAND scn_warnings)
       scn_warnings(${name}_static)
     endif()

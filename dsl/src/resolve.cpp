@@ -2182,15 +2182,16 @@ std::string default_stdlib_dir() {
   if (const char* env = std::getenv("SCN_STDLIB")) return env;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    for (const fs::path& cand : {exe.parent_path() / ".." / "stdlib", exe.parent_path() / ".." / ".." / ".." / "stdlib",
-                                 exe.parent_path() / ".." / "share" / "scn" / "stdlib"})
-      if (fs::is_directory(cand, ec)) return cand.lexically_normal().string();
-  }
-#ifdef SCN_DEFAULT_STDLIB_DIR
-  if (fs::is_directory(SCN_DEFAULT_STDLIB_DIR, ec)) return SCN_DEFAULT_STDLIB_DIR;
+  if (ec) return "stdlib";
+  // An installed scn: <prefix>/bin/scn reads <prefix>/share/scn/stdlib, and only that.
+  const fs::path installed = (exe.parent_path() / ".." / "share" / "scn" / "stdlib").lexically_normal();
+#if defined(SCN_DEFAULT_STDLIB_DIR) && defined(SCN_BUILD_TREE_DIR)
+  // A program of the build tree reads the source tree's stdlib.
+  const fs::path build = fs::weakly_canonical(SCN_BUILD_TREE_DIR, ec);
+  const fs::path rel = fs::weakly_canonical(exe, ec).lexically_relative(build);
+  if (!build.empty() && !rel.empty() && *rel.begin() != "..") return SCN_DEFAULT_STDLIB_DIR;
 #endif
-  return "stdlib";
+  return installed.string();
 }
 
 bool parse_duration(const std::string& text, double& seconds, std::string& error) {

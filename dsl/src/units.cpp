@@ -1,6 +1,7 @@
 #include "scn/dsl/units.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <numbers>
@@ -42,6 +43,49 @@ UnitTable::UnitTable() {
   add("W", {1, plugin::Dimension{2, 1, -3, 0}});
   add("kW", {1e3, plugin::Dimension{2, 1, -3, 0}});
   add("g0", {g0, d::acceleration});  // standard gravity as a unit: 1 g0
+}
+
+namespace {
+
+// "m^2.s" and "s^2" from exponents; negatives written as magnitudes (they follow a '/').
+std::string symbols(const std::array<std::pair<const char*, int>, 4>& parts, bool negative) {
+  std::string out;
+  for (const auto& [sym, e] : parts) {
+    if (negative ? e >= 0 : e <= 0) continue;
+    const int n = negative ? -e : e;
+    out += (out.empty() ? "" : ".") + std::string(sym) + (n == 1 ? "" : "^" + std::to_string(n));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string unit_text(Dimension dim) {
+  static const std::pair<Dimension, const char*> named[] = {
+      {d::none, "1"},          {d::force, "N"},        {d::torque, "N.m"},     {d::stiffness, "N/m"},
+      {d::damping, "N.s/m"},   {d::inertia, "kg.m^2"}, {d::density, "kg/m^3"}, {d::angular_velocity, "rad/s"},
+      {d::velocity, "m/s"},    {d::acceleration, "m/s^2"}, {Dimension{-1, 1, -2, 0}, "Pa"},
+      {Dimension{2, 1, -3, 0}, "W"}, {Dimension{0, 0, -1, 0}, "Hz"}};
+  for (const auto& [k, text] : named)
+    if (k == dim) return text;
+  // A force times the rest when there is one (N.m.s/rad, N/m^2), else base symbols.
+  std::string head;
+  Dimension rest = dim;
+  if (dim.mass == 1 && dim.time <= -1) {
+    head = "N";
+    rest = dim / d::force;
+  }
+  const std::array<std::pair<const char*, int>, 4> parts{
+      {{"kg", rest.mass}, {"m", rest.length}, {"s", rest.time}, {"rad", rest.angle}}};
+  std::string num = symbols(parts, false);
+  if (!head.empty()) num = num.empty() ? head : head + "." + num;
+  const std::string den = symbols(parts, true);
+  if (den.empty()) return num;
+  if (!num.empty()) return num + "/" + den;
+  std::string out;  // only negative exponents: s^-1.m^-2
+  for (const auto& [sym, e] : parts)
+    if (e < 0) out += (out.empty() ? "" : ".") + std::string(sym) + "^" + std::to_string(e);
+  return out;
 }
 
 std::optional<Dimension> dimension_product(Dimension a, Dimension b, int n) {

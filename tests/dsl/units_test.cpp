@@ -57,4 +57,29 @@ TEST(Units, UnknownSymbolIsReported) {
   EXPECT_EQ(e.offset, 4u);
 }
 
+// The unit a user writes, and it reads back to the same dimension with factor 1.
+TEST(Units, UnitTextIsWhatAUserWrites) {
+  EXPECT_EQ(unit_text(d::stiffness), "N/m");
+  EXPECT_EQ(unit_text(d::torque), "N.m");
+  EXPECT_EQ(unit_text(d::damping), "N.s/m");
+  EXPECT_EQ(unit_text(d::torque * d::time / d::angle), "N.m.s/rad");
+  EXPECT_EQ(unit_text(d::force * d::time), "N.s");
+  EXPECT_EQ(unit_text(d::force / d::velocity / d::velocity), "kg/m");  // N.s^2/m^2 is kg/m
+  EXPECT_EQ(unit_text(d::none), "1");
+  EXPECT_EQ(unit_text(Dimension{0, 0, -1, -2}), "s^-1.rad^-2");
+  UnitTable u;
+  for (int l = -3; l <= 3; ++l)
+    for (int m = -1; m <= 2; ++m)
+      for (int t = -3; t <= 2; ++t)
+        for (int a = -1; a <= 1; ++a) {
+          const Dimension dim{static_cast<std::int8_t>(l), static_cast<std::int8_t>(m), static_cast<std::int8_t>(t),
+                              static_cast<std::int8_t>(a)};
+          if (dim.dimensionless()) continue;
+          const auto q = u.parse(unit_text(dim));
+          ASSERT_TRUE(q) << unit_text(dim);
+          EXPECT_EQ(q->dim, dim) << unit_text(dim);
+          EXPECT_DOUBLE_EQ(q->si, 1.0) << unit_text(dim);
+        }
+}
+
 }  // namespace scn::dsl

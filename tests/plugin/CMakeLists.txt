@@ -10,7 +10,10 @@ target_compile_definitions(scn_test_wrong_abi PRIVATE BOOST_DLL_USE_STD_FS)
 scn_add_plugin(scn_test_duplicate SOURCES broken/duplicate.cpp OUTPUT_DIRECTORY ${broken_dir}/duplicate)
 scn_add_plugin(scn_test_twice SOURCES broken/twice.cpp OUTPUT_DIRECTORY ${broken_dir}/twice)
 scn_add_plugin(scn_test_throwing SOURCES broken/throwing.cpp OUTPUT_DIRECTORY ${broken_dir}/throwing)
-set(broken_libs scn_test_no_entry scn_test_wrong_abi scn_test_duplicate scn_test_twice scn_test_throwing)
+scn_add_plugin(scn_test_other_align SOURCES broken/other_align.cpp OUTPUT_DIRECTORY ${broken_dir}/other_align)
+target_compile_definitions(scn_test_other_align PRIVATE EIGEN_MAX_STATIC_ALIGN_BYTES=0)
+set(broken_libs scn_test_no_entry scn_test_wrong_abi scn_test_duplicate scn_test_twice scn_test_throwing
+                scn_test_other_align)
 
 scn_add_test(scn_plugin_tests
   SOURCES test_registry.cpp test_physics.cpp test_manifests.cpp

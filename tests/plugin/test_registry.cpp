@@ -2,7 +2,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "scn/plugin/abi_tag.hpp"
+
 #include <cstdio>
+#include <unistd.h>
 #include <cstdlib>
 #include <fstream>
 
@@ -23,6 +26,7 @@ const plugin::Environment kEnvironment{};
 using plugin::PluginError;
 using plugin::Registry;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string load_error(Registry& r, const fs::path& file) {
   try {
@@ -158,6 +162,17 @@ TEST(PluginErrors, AbiMismatchGivesBothNumbers) {
   EXPECT_THAT(m, HasSubstr("built for plug-in ABI version " + std::to_string(plugin::kAbiVersion + 41)));
   EXPECT_THAT(m, HasSubstr("this scn uses ABI version " + std::to_string(plugin::kAbiVersion)));
   EXPECT_THAT(m, HasSubstr("rebuild the plug-in"));
+  EXPECT_TRUE(r.empty());
+}
+
+// Same headers and ABI version, but Eigen aligned differently (what another -march gives).
+TEST(PluginErrors, OtherAlignmentIsRefusedWithBothTags) {
+  Registry r;
+  const std::string m = load_error(r, broken("other_align"));
+  EXPECT_THAT(m, HasSubstr("plug-in '" + broken("other_align").string() +
+                           "' was built with compile options that change the ABI (Eigen static alignment 0 bytes"));
+  EXPECT_THAT(m, HasSubstr(std::string("this scn with (") + SCN_PLUGIN_ABI_TAG + ")"));
+  EXPECT_THAT(m, HasSubstr("rebuild the plug-in with the same -march and Eigen alignment options"));
   EXPECT_TRUE(r.empty());
 }
 
@@ -322,6 +337,31 @@ TEST(PluginCli, LintUsesThePluginManifests) {
   const std::string out = run(std::string(SCN_CLI_PATH) + " lint " + f.string() + " 2>&1", status);
   EXPECT_EQ(status, 0) << out;
   fs::remove(f);
+}
+
+// A kind registered by two libraries is an error for every command, not a printed line.
+TEST(PluginCli, DuplicateRegistrationFailsLintPlanAndRun) {
+  const std::string dup = " --plugin-path " + broken("duplicate").parent_path().string() + " ";
+  const fs::path f = fs::temp_directory_path() / ("scn_plugin_dup_" + std::to_string(::getpid()) + ".scn");
+  std::ofstream(f) << "param a = 1 m\n";
+  for (const std::string cmd : {"lint", "plan", "run -q"}) {
+    int status = 0;
+    const std::string out = run(std::string(SCN_CLI_PATH) + " " + cmd + dup + f.string() + " 2>&1", status);
+    EXPECT_NE(status, 0) << cmd << ": " << out;
+    EXPECT_THAT(out, HasSubstr("actor kind 'joint' is registered by two libraries")) << cmd;
+  }
+  fs::remove(f);
+}
+
+// Settings and observables in the units a user writes: N/m, N.m, not kg.s^-2.
+TEST(PluginCli, UnitsAsAUserWritesThem) {
+  int status = 0;
+  const std::string text = run(std::string(SCN_CLI_PATH) + " plugins", status);
+  EXPECT_THAT(text, HasSubstr("N/m"));
+  EXPECT_THAT(text, HasSubstr("N.m"));
+  EXPECT_THAT(text, Not(HasSubstr("kg.s^-2")));
+  const std::string json = run(std::string(SCN_CLI_PATH) + " plugins --json", status);
+  EXPECT_THAT(json, HasSubstr("\"unit\": \"N/m\""));
 }
 
 TEST(PluginCli, ReportsABrokenPluginAndExitsOne) {

@@ -3,6 +3,7 @@
 #include "scn/plugin/registry.hpp"
 
 #include "scn/plugin/host.hpp"
+#include "scn/plugin/abi_tag.hpp"
 
 #include <algorithm>
 #include <map>
@@ -218,6 +219,13 @@ void Registry::load(const fs::path& file) {
     throw PluginError("plug-in '" + path.string() + "' was built for plug-in ABI version " + std::to_string(abi) +
                       ", this scn uses ABI version " + std::to_string(kAbiVersion) +
                       ": rebuild the plug-in against the scn headers installed with this scn");
+  const std::string tag = lib->lib.has(std::string(kAbiTagSymbol)) ? lib->lib.get_alias<AbiTagFunction>(kAbiTagSymbol)()
+                                                                    : "unknown (built before scn checked it)";
+  if (tag != SCN_PLUGIN_ABI_TAG)
+    throw PluginError("plug-in '" + path.string() + "' was built with compile options that change the ABI (" + tag +
+                      "), this scn with (" + SCN_PLUGIN_ABI_TAG +
+                      "): rebuild the plug-in with the same -march and Eigen alignment options as scn "
+                      "(find_package(scn) carries them as SCN_CXX_FLAGS)");
   impl_->run(&lib->lib.get_alias<RegisterFunction>(kRegisterSymbol), lib, path.string());
 }
 

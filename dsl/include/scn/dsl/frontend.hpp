@@ -14,7 +14,7 @@ namespace scn::dsl {
 
 struct LoadOptions {
   std::vector<std::pair<std::string, std::string>> overrides;  // --set name=value
-  std::string stdlib_dir;       // empty: $SCN_STDLIB, else <exe dir>/../stdlib, else ./stdlib
+  std::string stdlib_dir;       // empty: default_stdlib_dir()
   const ManifestRegistry* manifests = nullptr;  // null: built-in table
   bool run_checks = true;
 };
@@ -40,7 +40,8 @@ void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnost
 // False, with the reason, for anything else (`0x10`, another dimension), <= 0, or not finite.
 bool parse_duration(const std::string& text, double& seconds, std::string& error);
 
-// Default stdlib folder, see LoadOptions::stdlib_dir.
+// The stdlib folder: $SCN_STDLIB; else <prefix>/share/scn/stdlib for <prefix>/bin/scn; the
+// source tree's stdlib/ only for a program inside the build tree it was built in.
 std::string default_stdlib_dir();
 
 }  // namespace scn::dsl

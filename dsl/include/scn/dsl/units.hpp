@@ -29,6 +29,11 @@ inline constexpr int kMaxUnitExponent = 127;
 // a * b^n, or nothing when an exponent of the result leaves +-kMaxUnitExponent.
 std::optional<Dimension> dimension_product(Dimension a, Dimension b, int n);
 
+// The unit a user writes for a dimension: N/m for a stiffness, N.m for a torque, N.s/m, kg/m^3,
+// rad/s; otherwise SI base symbols with the negative exponents after one '/'. The text always
+// parses back (UnitTable::parse) to the same dimension with factor 1.
+std::string unit_text(Dimension d);
+
 class UnitTable {
  public:
   UnitTable();  // the built-in table (docs/language.md lists it)

@@ -7,9 +7,10 @@
 //   }
 //
 // Built as a shared library (the default) this exports, as Boost.DLL aliases in the
-// "boostdll" section, `scn_plugin_register` (void(scn::plugin::Registrar&)) and
+// "boostdll" section, `scn_plugin_register` (void(scn::plugin::Registrar&)),
 // `scn_plugin_abi_version` (int(), returning the kAbiVersion of the headers it was built
-// against). Everything else can stay hidden (-fvisibility=hidden).
+// against) and `scn_plugin_abi_tag` (const char*(), the compile options that change the ABI,
+// see abi_tag.hpp). Everything else can stay hidden (-fvisibility=hidden).
 //
 // Built with SCN_PLUGIN_STATIC and SCN_PLUGIN_NAME=<name> defined (scn_add_plugin does this
 // for the static variant), it defines the ordinary function `scn_plugin_register_<name>`
@@ -18,6 +19,7 @@
 //   SCN_PLUGIN_DECLARE_STATIC(scn_actors);
 //   registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
 #include "scn/plugin/registrar.hpp"
+#include "scn/plugin/abi_tag.hpp"
 
 #define SCN_PLUGIN_CAT_IMPL_(a, b) a##b
 #define SCN_PLUGIN_CAT_(a, b) SCN_PLUGIN_CAT_IMPL_(a, b)
@@ -42,7 +44,9 @@
 #define SCN_PLUGIN_REGISTER(registrar)                                                   \
   static void scn_plugin_register_impl_(::scn::plugin::Registrar&);                      \
   static int scn_plugin_abi_version_impl_() { return ::scn::plugin::kAbiVersion; }      \
+  static const char* scn_plugin_abi_tag_impl_() { return SCN_PLUGIN_ABI_TAG; }           \
   BOOST_DLL_ALIAS(scn_plugin_register_impl_, scn_plugin_register)                        \
   BOOST_DLL_ALIAS(scn_plugin_abi_version_impl_, scn_plugin_abi_version)                  \
+  BOOST_DLL_ALIAS(scn_plugin_abi_tag_impl_, scn_plugin_abi_tag)                          \
   static void scn_plugin_register_impl_(::scn::plugin::Registrar & registrar)
 #endif
