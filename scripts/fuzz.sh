@@ -21,6 +21,8 @@ find examples stdlib tests -name '*.scn' -print0 |
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:symbolize=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-"$out/fuzz/scn_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+# -timeout: a real hang never ends; 30 s keeps a machine busy with other builds from reporting
+# an ordinary input as one (each input takes well under a second).
+"$out/fuzz/scn_fuzz" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 -max_len=8192 \
   -dict=fuzz/scn.dict -artifact_prefix="$out/findings/" -print_final_stats=1 \
   "$out/corpus" "$out/seeds"

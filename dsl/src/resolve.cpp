@@ -583,12 +583,10 @@ Value Resolver::eval(int file, const ast::Operand& o, const Scope& scope) {
       Value x = r.eval(file, u.get().operand, scope);
       if (u.get().op == "-" && x.kind == Value::Kind::quantity) {
         x.si = -x.si;
-        x.loc = {file, u.get().offset};  // a message about the value points at its sign
         return x;
       }
       if (u.get().op == "-" && x.kind == Value::Kind::vector) {
         for (auto& i : x.items) i = -i;
-        x.loc = {file, u.get().offset};
         return x;
       }
       if (x.kind != Value::Kind::invalid)

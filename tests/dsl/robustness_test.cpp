@@ -225,19 +225,19 @@ TEST(InvalidValues, IntegerOverflow) {
 
 TEST(InvalidValues, NegativeWireStiffnessAndDamping) {
   expect_one(kWired + "wire W1 { from = Base.top  to = Block.hook  length = 5 m  EA = -500 MN }\n", "L07",
-             "EA must be > 0 (got -5e+08 N)", 3, 64);
+             "EA must be > 0 (got -5e+08 N)", 3, 65);  // at the number after the sign
   expect_one(kWired + "wire W1 { from = Base.top  to = Block.hook  length = 5 m  EA = 500 MN  damping = -1 kN.s/m }\n",
-             "L07", "wire damping must be >= 0 (got -1000 N.s/m)", 3, 82);
+             "L07", "wire damping must be >= 0 (got -1000 N.s/m)", 3, 83);
 }
 
 TEST(InvalidValues, NegativeTimes) {
   const std::string head = kModel + "action A1 {\n";  // kModel ends on line 6
   expect_one(head + "  start at -5 s\n  do normal\n  until elapsed 1 s\n}\n", "L07",
-             "a start time must be >= 0 s (the scenario starts at t = 0), got -5 s", 8, 12);
+             "a start time must be >= 0 s (the scenario starts at t = 0), got -5 s", 8, 13);
   expect_one(head + "  start at 0 s\n  do normal\n  until elapsed -1 s\n}\n", "L07", "elapsed needs a time >= 0 s, got -1 s",
              10, 17);
   expect_one(head + "  start at 0 s\n  do normal\n  until elapsed 1 s\n}\nguard G when J1.angle > 5 deg hold -2 s\n",
-             "L07", "hold must be >= 0 s, got -2 s", 12, 36);
+             "L07", "hold must be >= 0 s, got -2 s", 12, 37);
 }
 
 TEST(InvalidValues, MovingBodyWithoutMass) {
