@@ -59,6 +59,10 @@ void print_verdict(const runtime::Verdict& v, std::ostream& out) {
 int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   auto plugins = load_plugins(o.plugin_path);
   print_report(plugins->report, err);
+  if (!plugins->report.ok()) {
+    err << "scn: a plug-in failed to load (above); nothing was run (fix or remove it, see `scn plugins`)\n";
+    return 1;
+  }
 
   dsl::LoadResult loaded;
   if (const int code = load_checked(o.file, o.overrides, *plugins, "run", err, loaded)) return code;
@@ -67,6 +71,17 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   } catch (const io::WriteError& e) {
     err << "scn: error: " << e.what() << "; nothing was run (choose another folder with -o)\n";
     return 2;
+  }
+  if (!o.output_dir.empty()) {
+    // A stream left as .partial with no summary: the earlier run was killed before it finished.
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path d(o.output_dir);
+    if (!fs::exists(d / "summary.json", ec) &&
+        (fs::exists(d / "timeseries.csv.partial", ec) || fs::exists(d / "events.jsonl.partial", ec)))
+      err << "scn: note: '" << o.output_dir
+          << "' holds the partial results of an earlier run that did not finish (killed or crashed); "
+             "this run replaces them\n";
   }
 
   const runtime::Factories f = factories_of(plugins->registry);

@@ -1,5 +1,8 @@
 #include "scn/dsl/units.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 
@@ -42,6 +45,61 @@ UnitTable::UnitTable() {
   add("g0", {g0, d::acceleration});  // standard gravity as a unit: 1 g0
 }
 
+namespace {
+
+// "m^2.s" and "s^2" from exponents; negatives written as magnitudes (they follow a '/').
+std::string symbols(const std::array<std::pair<const char*, int>, 4>& parts, bool negative) {
+  std::string out;
+  for (const auto& [sym, e] : parts) {
+    if (negative ? e >= 0 : e <= 0) continue;
+    const int n = negative ? -e : e;
+    out += (out.empty() ? "" : ".") + std::string(sym) + (n == 1 ? "" : "^" + std::to_string(n));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string unit_text(Dimension dim) {
+  static const std::pair<Dimension, const char*> named[] = {
+      {d::none, "1"},          {d::force, "N"},        {d::torque, "N.m"},     {d::stiffness, "N/m"},
+      {d::damping, "N.s/m"},   {d::inertia, "kg.m^2"}, {d::density, "kg/m^3"}, {d::angular_velocity, "rad/s"},
+      {d::velocity, "m/s"},    {d::acceleration, "m/s^2"}, {Dimension{-1, 1, -2, 0}, "Pa"},
+      {Dimension{2, 1, -3, 0}, "W"}, {Dimension{0, 0, -1, 0}, "Hz"}};
+  for (const auto& [k, text] : named)
+    if (k == dim) return text;
+  // A force times the rest when there is one (N.m.s/rad, N/m^2), else base symbols.
+  std::string head;
+  Dimension rest = dim;
+  if (dim.mass == 1 && dim.time <= -1) {
+    head = "N";
+    rest = dim / d::force;
+  }
+  const std::array<std::pair<const char*, int>, 4> parts{
+      {{"kg", rest.mass}, {"m", rest.length}, {"s", rest.time}, {"rad", rest.angle}}};
+  std::string num = symbols(parts, false);
+  if (!head.empty()) num = num.empty() ? head : head + "." + num;
+  const std::string den = symbols(parts, true);
+  if (den.empty()) return num;
+  if (!num.empty()) return num + "/" + den;
+  std::string out;  // only negative exponents: s^-1.m^-2
+  for (const auto& [sym, e] : parts)
+    if (e < 0) out += (out.empty() ? "" : ".") + std::string(sym) + "^" + std::to_string(e);
+  return out;
+}
+
+std::optional<Dimension> dimension_product(Dimension a, Dimension b, int n) {
+  bool ok = true;
+  const auto exp = [&](std::int8_t x, std::int8_t y) {
+    const long r = x + static_cast<long>(y) * n;
+    ok = ok && r >= -kMaxUnitExponent && r <= kMaxUnitExponent;
+    return static_cast<std::int8_t>(ok ? r : 0);
+  };
+  const Dimension out{exp(a.length, b.length), exp(a.mass, b.mass), exp(a.time, b.time), exp(a.angle, b.angle)};
+  if (!ok) return std::nullopt;
+  return out;
+}
+
 std::optional<Quantity> UnitTable::parse(const std::string& text, UnitParseError* error) const {
   // factor {('/' | '.' | '·') factor}, factor = symbol ['^' ['-'] digits]
   Quantity q{1.0, {}};
@@ -59,18 +117,35 @@ std::optional<Quantity> UnitTable::parse(const std::string& text, UnitParseError
         e_sign = -1;
         ++i;
       }
+      const std::size_t digits = i;
       int e = 0;
-      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) e = e * 10 + (text[i++] - '0');
+      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
+        e = std::min(e * 10 + (text[i++] - '0'), 100000);  // saturates: never overflows an int
       exponent = e_sign * e;
+      if (e > kMaxUnitExponent) {
+        if (error)
+          *error = {sym, digits,
+                    "unit exponent out of range: " + text.substr(start, i - start) + " (at most " +
+                        std::to_string(kMaxUnitExponent) + " in magnitude)"};
+        return std::nullopt;
+      }
     }
     const auto it = units_.find(sym);
     if (it == units_.end()) {
-      if (error) *error = {sym, start};
+      if (error) *error = {sym, start, {}};
       return std::nullopt;
     }
     const int n = sign * exponent;
     q.si *= std::pow(it->second.si, n);
-    q.dim = q.dim * it->second.dim.pow(n);
+    const auto dim = dimension_product(q.dim, it->second.dim, n);
+    if (!dim) {
+      if (error)
+        *error = {sym, start,
+                  "unit exponent out of range: " + text + " (a dimension's exponent must stay within +-" +
+                      std::to_string(kMaxUnitExponent) + ")"};
+      return std::nullopt;
+    }
+    q.dim = *dim;
     if (i >= text.size()) break;
     if (text[i] == '/') {
       sign = -1;  // everything after '/' is in the denominator: N.s/m, m/s^2
@@ -80,7 +155,7 @@ std::optional<Quantity> UnitTable::parse(const std::string& text, UnitParseError
     } else if (text.compare(i, 2, "\xC2\xB7") == 0) {
       i += 2;
     } else {
-      if (error) *error = {text.substr(i), i};
+      if (error) *error = {text.substr(i), i, {}};
       return std::nullopt;
     }
   }

@@ -20,7 +20,19 @@ struct Quantity {
 struct UnitParseError {
   std::string symbol;   // the unknown symbol
   std::size_t offset;   // within the unit text
+  std::string reason;   // set when the symbols are known but the unit is not valid (an exponent)
 };
+
+// Dimension exponents are stored in 8 bits; the language keeps each within +-kMaxUnitExponent.
+inline constexpr int kMaxUnitExponent = 127;
+
+// a * b^n, or nothing when an exponent of the result leaves +-kMaxUnitExponent.
+std::optional<Dimension> dimension_product(Dimension a, Dimension b, int n);
+
+// The unit a user writes for a dimension: N/m for a stiffness, N.m for a torque, N.s/m, kg/m^3,
+// rad/s; otherwise SI base symbols with the negative exponents after one '/'. The text always
+// parses back (UnitTable::parse) to the same dimension with factor 1.
+std::string unit_text(Dimension d);
 
 class UnitTable {
  public:
