@@ -1655,6 +1655,13 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
         Setting s;
         if (setting(file, p, *spec, coord, Scope{}, s)) act.settings.push_back(std::move(s));
         }
+      if (!m->line_rate_setting.empty() && !unknown_setting) {
+        const bool hook = given.count(m->rate_setting) > 0, line = given.count(m->line_rate_setting) > 0;
+        if (hook == line)
+          diags_.error("L04", loc(file, dc->kind),
+                       "the " + act.actor_kind + " actor needs exactly one of '" + m->rate_setting + "' (hook speed) and '" +
+                           m->line_rate_setting + "' (rope speed at the drum, parts times the hook speed)");
+      }
       for (const auto& spec : m->settings)
         if (spec.required && !given.count(spec.name) && !unknown_setting) {
           diags_.error("L04", loc(file, dc->kind), "the " + act.actor_kind + " actor needs setting '" + spec.name + "'");

@@ -1,5 +1,7 @@
 // Actor kind `wire`: pays a wire in or out at a rate (L0 changes continuously), optionally
 // to a target unstretched length, and can switch it between wire and spring behaviour.
+// `rate` is the rate of L0, the unstretched length of one part: the hook speed. `line_rate`
+// is the rope speed at the drum of a wire reeved with n parts: rate = line_rate / n.
 #include <optional>
 
 #include <scn/mbd/forces.hpp>
@@ -57,7 +59,13 @@ class WireKind final : public ActorKind {
     if (s.has("type")) type = s.get("type").text == "spring" ? mbd::Wire::Type::spring : mbd::Wire::Type::wire;
     std::optional<double> length;
     if (s.has("length")) length = s.number("length");
-    return std::make_unique<WireBehaviour>(*target.wire, s.number("rate"), type, length);
+    const bool by_hook = s.has("rate"), by_line = s.has("line_rate");
+    if (by_hook == by_line)
+      throw SettingError("wire actor on '" + target.name + "': give exactly one of 'rate' (hook speed) and " +
+                         "'line_rate' (rope speed at the drum)");
+    const double rate =
+        by_hook ? s.number("rate") : s.number("line_rate") / static_cast<double>(target.wire->params().parts);
+    return std::make_unique<WireBehaviour>(*target.wire, rate, type, length);
   }
 
  private:

@@ -34,12 +34,16 @@ ActorManifest wire_actor_manifest() {
   m.target = TargetKind::wire;
   m.description = "pays a wire in (negative rate) or out (positive) towards a length";
   m.settings = {
-      quantity("rate", d::velocity).required().describe("pay-out rate of the unstretched length"),
+      quantity("rate", d::velocity)
+          .describe("pay-out rate of the unstretched length of one part: the hook speed (or give line_rate)"),
+      quantity("line_rate", d::velocity)
+          .describe("pay-out rate of rope at the drum, parts times the hook speed (or give rate)"),
       symbol("type", {"wire", "spring"}).describe("a wire goes slack in compression, a spring does not"),
       quantity("length", d::length).min(0.0).describe("target unstretched length; ends the action"),
   };
   m.driven_observable = "length";
   m.rate_setting = "rate";
+  m.line_rate_setting = "line_rate";
   return m;
 }
 

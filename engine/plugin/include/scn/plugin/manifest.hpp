@@ -63,6 +63,9 @@ struct ActorManifest {
   // empty when the kind drives nothing (body forces, collectors).
   std::string driven_observable;
   std::string rate_setting;
+  // Wire actors: a setting that gives n·rate instead of the rate (the line speed at the drum
+  // of a wire reeved with n parts); exactly one of it and `rate_setting` is given.
+  std::string line_rate_setting;
   std::string description;
 };
 
