@@ -169,7 +169,7 @@ TEST(Lint, EveryBrokenFileIsCovered) {
 }
 
 TEST(Lint, ExamplesAreClean) {
-  for (const char* f : {"two_link_arm.scn", "double_pendulum.scn"}) {
+  for (const char* f : {"two_link_arm.scn", "double_pendulum.scn", "goliath_turnover.scn"}) {
     const LoadResult r = load_file(test::source_dir() + "/examples/" + f, test::options());
     EXPECT_TRUE(r.diagnostics.all().empty()) << f << "\n" << test::all_text(r);
   }
