@@ -140,9 +140,9 @@ TEST(Language, PrismaticJointRateIsALengthRate) {
 TEST(Language, TemplatesAreInstantiatedUnderTheirNames) {
   const LoadResult r = test::load(R"(
 import std.cranes
-instance GC1 = goliath(span = 120 m, capacity = 900 t)
+instance GC1 = goliath(span = 120 m, hook_mass = 18 t)
 instance GC2 = goliath(span = 80 m, height = 60 m)
-action Hoist { start at 0 s  do wire GC1.hoist rate = -1 m/min  until GC1.hoist.length reaches 20 m }
+action Hoist { start at 0 s  do wire GC1.hoist_u1 rate = -1 m/min  until GC1.hoist_u1.length reaches 20 m }
 action Move { start after Hoist  do joint GC2.upper_traverse rate = 2 m/min
               until GC2.upper_traverse.position reaches 10 m }
 stop when all done
@@ -153,12 +153,13 @@ stop when all done
   ASSERT_NE(m.body("GC2.girder"), nullptr);
   EXPECT_DOUBLE_EQ(m.body("GC1.girder")->shape.size[1], 120);
   EXPECT_DOUBLE_EQ(m.body("GC2.girder")->shape.size[1], 80);
-  EXPECT_DOUBLE_EQ(m.body("GC1.girder")->com[2], 80);  // default height
-  EXPECT_DOUBLE_EQ(m.body("GC2.girder")->com[2], 60);
-  EXPECT_DOUBLE_EQ(m.body("GC1.hook")->mass, 0.02 * 900e3);
+  EXPECT_DOUBLE_EQ(m.body("GC1.girder")->com[2], 80 - 5);  // default height, half the girder's depth below
+  EXPECT_DOUBLE_EQ(m.body("GC2.girder")->com[2], 60 - 5);
+  EXPECT_DOUBLE_EQ(m.body("GC1.hook_u")->mass, 18e3);
   EXPECT_DOUBLE_EQ(*m.joint("GC1.upper_traverse")->upper, 0.45 * 120);
   EXPECT_EQ(m.joint("GC1.upper_traverse")->parent, "GC1.girder");
-  EXPECT_EQ(m.wire("GC2.hoist")->from_body, "GC2.upper_trolley");
+  EXPECT_EQ(m.wire("GC2.hoist_u1")->from_body, "GC2.upper_trolley");
+  EXPECT_EQ(m.wire("GC2.hoist_l2")->from_body, "GC2.lower_trolley");
   EXPECT_EQ(m.multibodies.size(), 2u);
   EXPECT_EQ(r.doc.scenario.action("Move")->target_kind, TargetKind::joint);
 }

@@ -58,7 +58,7 @@ const std::vector<Case>& cases() {
       {"duplicate_point.scn", {{E, "L03", 2, 79, "duplicate point 'p' on body 'B'"}}},
       {"incomplete_action.scn",
        {{E, "L04", 5, 8, "action 'A1' has no end condition", "add e.g. 'until elapsed 1 min'"},
-        {E, "L04", 6, 30, "the wire actor needs setting 'rate'"}}},
+        {E, "L04", 6, 30, "the wire actor needs exactly one of 'rate' (hook speed) and 'line_rate' (rope speed at the drum, parts times the hook speed)"}}},
       {"wrong_target.scn", {{E, "L15", 8, 35, "a wire actor acts on a wire, but 'J1' is a joint"}}},
       {"joint_rate_m_per_min.scn",
        {{E, "L08", 8, 46, "dimension mismatch: 'rate' needs angular velocity (rad/s), got velocity (m/s)"}}},
