@@ -47,6 +47,7 @@ ActorManifest wire_actor_manifest() {
   m.driven_observable = "length";
   m.one_of = {{"rate", "line_speed"}};
   m.rate_setting = "rate";
+  m.line_rate_setting = "line_speed";
   return m;
 }
 

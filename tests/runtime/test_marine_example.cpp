@@ -19,6 +19,7 @@
 #include "scn/plugin/registry.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
+#include "scn_test/scratch.hpp"
 
 SCN_PLUGIN_DECLARE_STATIC(scn_actors);
 SCN_PLUGIN_DECLARE_STATIC(scn_forces);
@@ -89,7 +90,7 @@ TEST(MooredBargeExample, OffsetIsWindForceOverMooringStiffness) {
   runtime::Simulation sim(runtime::compile(loaded.doc, &loaded.sources, manifests), shipped.factories());
   runtime::RunOptions o;
   o.record_interval = 10.0;
-  const fs::path out = fs::temp_directory_path() / "scn_example_moored_barge_wind";
+  const fs::path out = scn::test::scratch("example_moored_barge_wind");
   o.output_dir = out.string();
   sim.run(o);
   auto row = last_row(out / "timeseries.csv");

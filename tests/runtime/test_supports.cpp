@@ -17,6 +17,7 @@
 #include "scn/plugin/registry.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
+#include "scn_test/scratch.hpp"
 
 SCN_PLUGIN_DECLARE_STATIC(scn_actors);
 SCN_PLUGIN_DECLARE_STATIC(scn_forces);
@@ -136,7 +137,7 @@ action A1 "Lift off" { start at 0 s  do wire W1 rate = -1 cm/s  until Block.on_s
   runtime::RunOptions o;
   o.record_interval = 0.02;
   o.until = 30.0;
-  const fs::path out = fs::temp_directory_path() / "scn_support_lift";
+  const fs::path out = scn::test::scratch("support_lift");
   o.output_dir = out.string();
   const runtime::RunResult r = sim.run(o);
   ASSERT_TRUE(r.ok) << r.error;
