@@ -9,8 +9,10 @@ Data::Data(const Model& m)
       v(m.num_bodies(), Vec6::Zero()), a(m.num_bodies(), Vec6::Zero()), c(m.num_bodies(), Vec6::Zero()),
       pA(m.num_bodies(), Vec6::Zero()), f(m.num_bodies(), Vec6::Zero()), fext(m.num_bodies(), Vec6::Zero()),
       IA(m.num_bodies(), Mat6::Zero()), U(m.num_bodies(), Mat6::Zero()), Dinv(m.num_bodies(), Mat6::Zero()),
-      u(m.num_bodies(), Vec6::Zero()), qdd(VecX::Zero(m.nv())), tau(VecX::Zero(m.nv())),
-      M(MatX::Zero(m.nv(), m.nv())) {}
+      I_added(m.num_bodies(), Mat6::Zero()), I(m.num_bodies(), Mat6::Zero()), u(m.num_bodies(), Vec6::Zero()), qdd(VecX::Zero(m.nv())), tau(VecX::Zero(m.nv())),
+      M(MatX::Zero(m.nv(), m.nv())) {
+  for (int i = 0; i < m.num_bodies(); ++i) I[i] = m.inertia(i);
+}
 
 namespace {
 
@@ -111,8 +113,8 @@ void forward_kinematics(const Model& m, Data& d, ConstVecRef q, ConstVecRef v) {
 void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
   const int n = m.num_bodies();
   for (int i = 0; i < n; ++i) {
-    d.IA[i] = m.inertia(i);
-    const Vec6 h = m.inertia(i) * d.v[i];
+    d.IA[i] = d.I[i];
+    const Vec6 h = d.I[i] * d.v[i];
     d.pA[i] = cross_force(d.v[i], h) - d.fext[i];
   }
   // Articulated inertia and bias handed from body i + 1 to body i along a chain. The sweep
@@ -227,8 +229,8 @@ void rnea(const Model& m, Data& d, ConstVecRef q, ConstVecRef v, ConstVecRef qdd
     Vec6 ai = (lam >= 0) ? Vec6(d.X[i].apply_motion(d.a[lam]) + d.c[i]) : d.c[i];
     for (int k = 0; k < ns; ++k) ai(cols[k]) += qdd(m.idx_v(i) + k);
     d.a[i] = ai;
-    const Vec6 h = m.inertia(i) * d.v[i];
-    d.f[i] = m.inertia(i) * ai + cross_force(d.v[i], h) - d.fext[i];
+    const Vec6 h = d.I[i] * d.v[i];
+    d.f[i] = d.I[i] * ai + cross_force(d.v[i], h) - d.fext[i];
   }
   for (int i = n - 1; i >= 0; --i) {
     int ns = 0;
@@ -242,7 +244,7 @@ void crba(const Model& m, Data& d, ConstVecRef q) {
   const int n = m.num_bodies();
   for (int i = 0; i < n; ++i) {
     d.X[i] = joint_transform(m.joint_type(i), q.data() + m.idx_q(i)) * m.tree_transform(i);
-    d.IA[i] = m.inertia(i);  // composite inertia storage
+    d.IA[i] = d.I[i];  // composite inertia storage
   }
   for (int i = n - 1; i >= 0; --i)
     if (m.parent(i) >= 0) d.IA[m.parent(i)] += transform_inertia_to_parent(d.X[i], d.IA[i]);
@@ -271,7 +273,7 @@ void crba(const Model& m, Data& d, ConstVecRef q) {
 
 double kinetic_energy(const Model& m, const Data& d) {
   double T = 0.0;
-  for (int i = 0; i < m.num_bodies(); ++i) T += 0.5 * d.v[i].dot(m.inertia(i) * d.v[i]);
+  for (int i = 0; i < m.num_bodies(); ++i) T += 0.5 * d.v[i].dot(d.I[i] * d.v[i]);
   return T;
 }
 
@@ -287,7 +289,7 @@ Vec6 world_momentum(const Model& m, const Data& d) {
     Transform world_to_body;
     world_to_body.E = d.R[i].transpose();
     world_to_body.r = d.p[i];
-    h += world_to_body.inverse_force(m.inertia(i) * d.v[i]);
+    h += world_to_body.inverse_force(d.I[i] * d.v[i]);
   }
   return h;
 }

@@ -74,6 +74,7 @@ int World::add_multibody(const Model& model) {
   tau_ = VecX::Zero(nv_);
   q_ = initial_state().head(nq_);
   v_ = VecX::Zero(nv_);
+  z_ = VecX::Zero(nz_);
   damping_.conservativeResize(nv_);
   for (int i = 0; i < model.num_bodies(); ++i)
     damping_.segment(v_off_.back() + model.idx_v(i), model.joint_nv(i)).setConstant(model.joint_damping(i));
@@ -92,6 +93,37 @@ BodyRef World::body(const std::string& multibody, const std::string& body) const
   return {mb, models_[mb]->body_index(body)};
 }
 
+void World::take_force(std::unique_ptr<ForceElement> element) {
+  const int n = element->num_states();
+  if (n < 0) throw std::invalid_argument("force element '" + element->name() + "': negative number of states");
+  for (const auto& a : element->added_inertias()) add_body_inertia(a.body, a.inertia, a.point);
+  z_off_.push_back(nz_);
+  nz_ += n;
+  z_ = VecX::Zero(nz_);
+  forces_.push_back(std::move(element));
+}
+
+void World::add_body_inertia(BodyRef b, const Mat6& I, const Vec3& point) {
+  if (b.is_ground()) return;
+  if (b.multibody >= num_multibodies() || b.body < 0 || b.body >= models_[b.multibody]->num_bodies())
+    throw std::invalid_argument("world: added inertia on a body that does not exist");
+  if (!I.allFinite() || (I - I.transpose()).norm() > 1e-9 * (1.0 + I.norm()))
+    throw std::invalid_argument("world: added inertia must be finite and symmetric");
+  const Model& m = *models_[b.multibody];
+  // Motion at the point in user axes from the internal-frame motion [ω; v_o]:
+  //   [R ω; R (v_o − x × ω)], R = internal-in-user rotation, x the point in internal coordinates.
+  const Mat3& R = m.internal_in_user(b.body).rotation;
+  const Vec3 x = m.to_internal(b.body, point);
+  Mat6 T = Mat6::Zero();
+  T.topLeftCorner<3, 3>() = R;
+  T.bottomRightCorner<3, 3>() = R;
+  T.bottomLeftCorner<3, 3>() = -R * skew(x);
+  Data& d = *data_[b.multibody];
+  const Mat6 Ii = T.transpose() * I * T;
+  d.I_added[b.body] += 0.5 * (Ii + Ii.transpose());
+  d.I[b.body] = m.inertia(b.body) + d.I_added[b.body];
+}
+
 ForceElement& World::force(const std::string& name) {
   for (auto& f : forces_)
     if (f->name() == name) return *f;
@@ -101,6 +133,10 @@ ForceElement& World::force(const std::string& name) {
 VecX World::initial_state() const {
   VecX x = VecX::Zero(nx());
   for (int k = 0; k < num_multibodies(); ++k) x.segment(q_off_[k], models_[k]->nq()) = models_[k]->neutral();
+  for (int k = 0; k < num_forces(); ++k) {
+    const int n = forces_[k]->num_states();
+    if (n > 0) forces_[k]->initial_states(x.segment(nq_ + nv_ + z_off_[k], n));
+  }
   return x;
 }
 
@@ -133,7 +169,9 @@ void World::clear_joint_inputs() { tau_input_.setZero(); }
 void World::evaluate_forces(double t, ConstVecRef x) {
   t_ = t;
   q_ = x.head(nq_);
-  v_ = x.tail(nv_);
+  v_ = x.segment(nq_, nv_);
+  // A state without the element part (size nq + nv) keeps the last element states.
+  if (nz_ > 0 && x.size() == nx()) z_ = x.tail(nz_);
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];
     Data& d = *data_[k];
@@ -143,7 +181,16 @@ void World::evaluate_forces(double t, ConstVecRef x) {
   // Inputs and joint damping τ = τ_in − b·v.
   tau_ = tau_input_ - damping_.cwiseProduct(v_);
   actuation_.setZero();
-  for (auto& f : forces_) f->apply(*this, t, acc_);
+  apply_forces(t);
+}
+
+void World::apply_forces(double t) {
+  for (int k = 0; k < num_forces(); ++k) {
+    ForceElement& f = *forces_[k];
+    const int n = f.num_states();
+    if (n == 0) f.apply(*this, t, acc_);
+    else f.apply(*this, t, z_.segment(z_off_[k], n), acc_);
+  }
 }
 
 void World::update(double t, ConstVecRef x) { evaluate_forces(t, x); }
@@ -159,12 +206,30 @@ void World::accelerations(double t, ConstVecRef x, VecRef qdd) {
 }
 
 void World::rhs(double t, ConstVecRef x, VecRef xdot) {
-  accelerations(t, x, xdot.tail(nv_));
+  accelerations(t, x, xdot.segment(nq_, nv_));
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];
     qdot_from_v(m, x.segment(q_off_[k], m.nq()), x.segment(nq_ + v_off_[k], m.nv()),
                 xdot.segment(q_off_[k], m.nq()));
   }
+  if (nz_ == 0) return;
+  for (int k = 0; k < num_forces(); ++k) {
+    const int n = forces_[k]->num_states();
+    if (n > 0)
+      forces_[k]->state_derivative(*this, t, z_.segment(z_off_[k], n), xdot.segment(nq_ + nv_ + z_off_[k], n));
+  }
+}
+
+void World::accept_step(double t, ConstVecRef x) {
+  t_ = t;
+  q_ = x.head(nq_);
+  v_ = x.segment(nq_, nv_);
+  if (nz_ > 0 && x.size() == nx()) z_ = x.tail(nz_);
+  for (int k = 0; k < num_multibodies(); ++k) {
+    const Model& m = *models_[k];
+    forward_kinematics(m, *data_[k], x.segment(q_off_[k], m.nq()), x.segment(nq_ + v_off_[k], m.nv()));
+  }
+  for (auto& f : forces_) f->accept_step(*this, t);
 }
 
 void World::mass_matrix(ConstVecRef q, Eigen::Ref<MatX> M) {
@@ -189,7 +254,7 @@ void World::generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F)
   }
   tau_ = tau_input_ - damping_.cwiseProduct(v_);
   actuation_.setZero();
-  for (auto& f : forces_) f->apply(*this, t, acc_);
+  apply_forces(t);
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];
     Data& d = *data_[k];

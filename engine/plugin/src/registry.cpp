@@ -81,7 +81,17 @@ class PinnedForce final : public mbd::ForceElement {
 
  private:
   void do_apply(const mbd::World& w, double t, mbd::ForceAccumulator& acc) override { inner_->apply(w, t, acc); }
+  void do_apply_with_states(const mbd::World& w, double t, mbd::ConstVecRef z, mbd::ForceAccumulator& acc) override {
+    inner_->apply(w, t, z, acc);
+  }
   double do_potential_energy(const mbd::World& w, double t) const override { return inner_->potential_energy(w, t); }
+  int do_num_states() const override { return inner_->num_states(); }
+  void do_initial_states(mbd::VecRef z0) const override { inner_->initial_states(z0); }
+  void do_state_derivative(const mbd::World& w, double t, mbd::ConstVecRef z, mbd::VecRef zdot) const override {
+    inner_->state_derivative(w, t, z, zdot);
+  }
+  void do_accept_step(const mbd::World& w, double t) override { inner_->accept_step(w, t); }
+  std::vector<AddedInertia> do_added_inertias() const override { return inner_->added_inertias(); }
   std::shared_ptr<Library> lib_;
   std::unique_ptr<mbd::ForceElement> inner_;
 };

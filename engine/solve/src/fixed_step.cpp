@@ -171,11 +171,12 @@ void SemiImplicitEuler::on_reset() {
   dv_ = VecX::Zero(sys_.nv());
 }
 void SemiImplicitEuler::step(double h) {
-  const int nq = sys_.nq(), nv = sys_.nv();
+  const int nq = sys_.nq(), nv = sys_.nv(), nz = sys_.nz();
   sys_.rhs(t_, x_, f_);
   ++stats_.rhs_evaluations;
-  x_.tail(nv) += h * f_.tail(nv);
-  dv_ = h * x_.tail(nv);
+  x_.segment(nq, nv) += h * f_.segment(nq, nv);
+  if (nz > 0) x_.tail(nz) += h * f_.tail(nz);  // element states: explicit Euler
+  dv_ = h * x_.segment(nq, nv);
   q_ = x_.head(nq);
   sys_.integrate_configuration(q_, dv_, x_.head(nq));
   t_ += h;
@@ -257,6 +258,10 @@ Hht::Hht(DynamicSystem& sys, const IntegratorOptions& opt) : FixedStep("hht", sy
   alpha_ = opt.alpha;
   gamma_ = 0.5 - alpha_;
   beta_ = 0.25 * (1.0 - alpha_) * (1.0 - alpha_);
+  if (sys.nz() > 0)
+    throw IntegratorError("hht: the system has " + std::to_string(sys.nz()) +
+                          " force-element states (a radiation state-space or a filter), which the "
+                          "second-order form does not carry; use rk4, ab4, cvode_bdf or arkode_erk");
   const int nq = sys.nq(), nv = sys.nv();
   a_ = VecX::Zero(nv); a0_ = VecX::Zero(nv); qdd_ = VecX::Zero(nv); qdd0_ = VecX::Zero(nv); acc_ = VecX::Zero(nv); anew_ = VecX::Zero(nv); da_ = VecX::Zero(nv);
   Fn_ = VecX::Zero(nv); F1_ = VecX::Zero(nv); Fp_ = VecX::Zero(nv); r_ = VecX::Zero(nv);

@@ -10,6 +10,8 @@ namespace scn::solve {
 // ---- WorldSystem ----
 int WorldSystem::nq() const { return world_.nq(); }
 int WorldSystem::nv() const { return world_.nv(); }
+int WorldSystem::nz() const { return world_.nz(); }
+void WorldSystem::accept_step(double t, ConstVecRef x) { world_.accept_step(t, x); }
 void WorldSystem::rhs(double t, ConstVecRef x, VecRef xdot) { world_.rhs(t, x, xdot); }
 void WorldSystem::project(VecRef x) const { world_.normalize(x); }
 void WorldSystem::integrate_configuration(ConstVecRef q, ConstVecRef dv, VecRef q_out) const {

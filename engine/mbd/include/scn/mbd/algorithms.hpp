@@ -22,6 +22,10 @@ struct Data final {
   std::vector<Vec3> p;            ///< body-frame origin in world (m)
   std::vector<Vec6, Eigen::aligned_allocator<Vec6>> v, a, c, pA, f, fext;
   std::vector<Mat6, Eigen::aligned_allocator<Mat6>> IA, U, Dinv;
+  /// Constant added spatial inertia per body, internal frame (World::add_body_inertia; the
+  /// added mass A∞ of a floating body), and the inertia every algorithm here uses,
+  /// I[i] = Model::inertia(i) + I_added[i].
+  std::vector<Mat6, Eigen::aligned_allocator<Mat6>> I_added, I;
   std::vector<Vec6, Eigen::aligned_allocator<Vec6>> u;
   VecX qdd;                       ///< accelerations from aba (nv)
   VecX tau;                       ///< torques from rnea (nv)
@@ -45,7 +49,7 @@ void rnea(const Model& m, Data& d, ConstVecRef q, ConstVecRef v, ConstVecRef qdd
 /// Composite-rigid-body joint-space mass matrix M(q) into d.M (kg, kg·m, kg·m²).
 void crba(const Model& m, Data& d, ConstVecRef q);
 
-/// Kinetic energy ½ Σ v_iᵀ I_i v_i (J), after forward_kinematics.
+/// Kinetic energy ½ Σ v_iᵀ I_i v_i (J), after forward_kinematics; I_i includes added inertia.
 double kinetic_energy(const Model& m, const Data& d);
 /// Gravitational potential energy −Σ m_i g·c_i (J), after forward_kinematics; g in m/s².
 double potential_energy(const Model& m, const Data& d, const Vec3& gravity);

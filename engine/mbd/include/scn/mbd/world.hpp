@@ -1,10 +1,20 @@
 #pragma once
 // World: several multibodies (separate trees) plus force elements, seen as one system.
 //
-// State layout: x = [q; v], q = [q_0; q_1; …] and v = [v_0; v_1; …] stacked per multibody in
-// the order they were added (offsets from q_offset / v_offset). First-order view
-//   ẋ = f(t, x) = [G(q) v; q̈(t, q, v)]
-// and second-order view M(q) q̈ + F(t, q, v) = 0 with F = C(q, v) − τ(t, q, v) − Σ Jᵀ f_ext.
+// State layout: x = [q; v; z], q = [q_0; q_1; …] and v = [v_0; v_1; …] stacked per multibody in
+// the order they were added (offsets from q_offset / v_offset), z = [z_0; z_1; …] the
+// continuous states owned by force elements (radiation state-space, filters), stacked in the
+// order the elements were added (offsets from z_offset; nz = 0 for a world without them).
+// First-order view
+//   ẋ = f(t, x) = [G(q) v; q̈(t, q, v, z); ż(t, q, v, z)]
+// and second-order view M(q) q̈ + F(t, q, v) = 0 with F = C(q, v) − τ(t, q, v) − Σ Jᵀ f_ext
+// (element states held at their last evaluated values).
+//
+// Added inertia. A force element may add a constant spatial inertia to a body (the
+// infinite-frequency added mass A∞ of a floating body, 6×6 with couplings). It enters the body
+// inertia used by every algorithm (ABA, RNEA, CRBA, kinetic energy), so the articulated-body
+// inertias include it: forward dynamics stays O(n) and explicit integrators stay stable,
+// which they would not with −A∞ q̈ applied as a force.
 //
 // Evaluation pipeline (World::accelerations):
 //   kinematics  (q, v)                     => poses, body velocities
@@ -70,14 +80,55 @@ class ForceElement {
 
   /// Adds this element's forces at time t (s); the world's kinematics are current.
   void apply(const World& w, double t, ForceAccumulator& acc) {
-    if (enabled_) do_apply(w, t, acc);
+    if (enabled_) do_apply_with_states(w, t, ConstVecRef(VecX()), acc);
   }
+  /// Same, with the element's own continuous states z (size num_states()) at this evaluation.
+  void apply(const World& w, double t, ConstVecRef z, ForceAccumulator& acc) {
+    if (enabled_) do_apply_with_states(w, t, z, acc);
+  }
+
+  // ---- continuous states owned by the element (see the state layout above) ----
+  /// Number of states; asked once, when the world takes the element.
+  int num_states() const { return do_num_states(); }
+  /// Initial values z(t0) (size num_states()); zeros unless the element says otherwise.
+  void initial_states(VecRef z0) const { do_initial_states(z0); }
+  /// ż = g(t, q, v, z) (size num_states()); the world's kinematics and forces are current.
+  /// A disabled element's states are frozen (ż = 0).
+  void state_derivative(const World& w, double t, ConstVecRef z, VecRef zdot) const {
+    if (enabled_) do_state_derivative(w, t, z, zdot);
+    else zdot.setZero();
+  }
+  /// The integrator accepted the state at time t (the world's kinematics refer to it; forces
+  /// are not evaluated). Elements keeping a sampled history (a radiation convolution) record
+  /// it here, so that the history depends on the trajectory, not on trial stages. Called after
+  /// every accepted step by the integrators of engine/solve (World::accept_step).
+  void accept_step(const World& w, double t) { do_accept_step(w, t); }
+
+  /// A constant spatial inertia the element adds to a body: I (spatial order [angular;
+  /// linear], kg·m², kg·m, kg) about `point` (m, the body's user frame), in user-frame axes.
+  struct AddedInertia {
+    BodyRef body;
+    Mat6 inertia = Mat6::Zero();
+    Vec3 point = Vec3::Zero();
+  };
+  /// The inertias this element adds; asked once, when the world takes the element. They stay
+  /// for the world's life (also while the element is disabled).
+  std::vector<AddedInertia> added_inertias() const { return do_added_inertias(); }
   /// Potential energy stored in the element (J), for energy checks; 0 if not conservative.
   double potential_energy(const World& w, double t) const { return enabled_ ? do_potential_energy(w, t) : 0.0; }
 
  private:
-  virtual void do_apply(const World& w, double t, ForceAccumulator& acc) = 0;
+  virtual void do_apply(const World&, double, ForceAccumulator&) {}
+  /// Elements with states override this one (and do_apply not at all).
+  virtual void do_apply_with_states(const World& w, double t, ConstVecRef /*z*/, ForceAccumulator& acc) {
+    do_apply(w, t, acc);
+  }
   virtual double do_potential_energy(const World&, double) const { return 0.0; }
+  virtual int do_num_states() const { return 0; }
+  virtual void do_initial_states(VecRef z0) const { z0.setZero(); }
+  virtual void do_state_derivative(const World&, double, ConstVecRef, VecRef zdot) const { zdot.setZero(); }
+  virtual void do_accept_step(const World&, double) {}
+  virtual std::vector<AddedInertia> do_added_inertias() const { return {}; }
   std::string name_;
   bool enabled_ = true;
 };
@@ -91,12 +142,21 @@ class World final {
   /// Adds a multibody; returns its index. Invalidates nothing but must precede integration.
   int add_multibody(const Model& model);
   /// Adds a force element; the world owns it. Returns a reference valid for the world's life.
+  /// The element's states (num_states) extend the state vector and its added inertias are
+  /// added to their bodies (add_body_inertia).
   template <class T>
   T& add_force(std::unique_ptr<T> element) {
     T& ref = *element;
-    forces_.push_back(std::move(element));
+    take_force(std::move(element));
     return ref;
   }
+  /// Adds a constant spatial inertia I to body b: I in spatial order [angular; linear]
+  /// (kg·m², kg·m, kg), about `point` (m, the body's user frame), user-frame axes; it must be
+  /// symmetric positive semi-definite. Transformed to the body's internal frame,
+  /// I_internal = Tᵀ I T with T the motion transform from the internal frame to the point.
+  void add_body_inertia(BodyRef b, const Mat6& I, const Vec3& point);
+  /// The added inertia of body b in its internal frame (zero if none).
+  const Mat6& added_inertia(BodyRef b) const { return data_[b.multibody]->I_added[b.body]; }
 
   int num_multibodies() const { return static_cast<int>(models_.size()); }
   const Model& model(int mb) const { return *models_[mb]; }
@@ -111,10 +171,14 @@ class World final {
 
   int nq() const { return nq_; }
   int nv() const { return nv_; }
-  int nx() const { return nq_ + nv_; }
+  /// Number of force-element states (z).
+  int nz() const { return nz_; }
+  int nx() const { return nq_ + nv_ + nz_; }
   int q_offset(int mb) const { return q_off_[mb]; }
   int v_offset(int mb) const { return v_off_[mb]; }
-  /// Neutral configuration and zero velocity.
+  /// Offset of force element k's states within z (their index in x is nq + nv + z_offset).
+  int z_offset(int k) const { return z_off_[k]; }
+  /// Neutral configuration, zero velocity and the elements' initial states.
   VecX initial_state() const;
   /// Writes a joint's position coordinates (size joint_nq) into x.
   void set_joint_position(VecRef x, int mb, int joint, ConstVecRef value) const;
@@ -148,12 +212,17 @@ class World final {
   void integrate_configuration(ConstVecRef q, ConstVecRef dv, VecRef q_out) const;
   /// Re-normalises quaternions in x.
   void normalize(VecRef x) const;
+  /// The integrator accepted x at time t: kinematics at (t, x), then every element's
+  /// accept_step (no force evaluation).
+  void accept_step(double t, ConstVecRef x);
 
   // ---- observables (after update / rhs / accelerations) ----
   double time() const { return t_; }
   /// Generalized coordinates of the last evaluated state (copies, valid after the call).
   const VecX& q() const { return q_; }
   const VecX& v() const { return v_; }
+  /// Force-element states of the last evaluated state (size nz).
+  const VecX& z() const { return z_; }
   /// Coordinate k of a joint's position (rad or m; quaternion entries for ball/free joints)
   /// and velocity (rad/s or m/s), from the last evaluated state.
   double joint_position(int mb, int joint, int k = 0) const { return q_(q_off_[mb] + models_[mb]->idx_q(joint) + k); }
@@ -171,15 +240,17 @@ class World final {
  private:
   friend class ForceAccumulator;
   void evaluate_forces(double t, ConstVecRef x);
+  void apply_forces(double t);
+  void take_force(std::unique_ptr<ForceElement> element);
   std::vector<std::unique_ptr<Model>> models_;
   std::vector<std::unique_ptr<Data>> data_;
   std::vector<std::unique_ptr<ForceElement>> forces_;
-  std::vector<int> q_off_, v_off_;
-  int nq_ = 0, nv_ = 0;
+  std::vector<int> q_off_, v_off_, z_off_;
+  int nq_ = 0, nv_ = 0, nz_ = 0;
   VecX tau_input_;   ///< joint inputs, size nv
   VecX tau_;         ///< inputs + damping + element joint forces, size nv
   VecX actuation_;   ///< actuator forces of the last evaluation, size nv
-  VecX q_, v_;       ///< last evaluated state
+  VecX q_, v_, z_;   ///< last evaluated state
   VecX damping_;     ///< joint damping per velocity coordinate
   ForceAccumulator acc_;
   double t_ = 0.0;

@@ -9,7 +9,10 @@
 //                           evaluated by the runtime and ends the action as well)
 //   end()    SEND → END     release the target (done or interrupted)
 // A force module supplies a force element of the World (reads the state, adds wrenches or
-// joint forces), created with checked settings.
+// joint forces), created with checked settings. The element may own continuous states
+// integrated with the bodies' (ForceElement::num_states, state_derivative), add a constant
+// spatial inertia to a body (added_inertias: the added mass A∞) and record a history at
+// accepted steps (accept_step); see scn/mbd/world.hpp. ABI 3 added these.
 //
 // Objects created through Registry::create_* keep their library loaded while they live.
 
@@ -35,7 +38,7 @@ namespace scn::plugin {
 
 /// Bumped whenever a type in this header changes layout or meaning. A library built against
 /// another version is refused with both numbers named.
-inline constexpr int kAbiVersion = 2;
+inline constexpr int kAbiVersion = 3;
 
 /// A user error in a setting or a target (the message names the setting and says what to do).
 class SettingError final : public std::runtime_error {

@@ -67,7 +67,8 @@ struct AdvanceResult {
 /// Whether a method takes fixed steps of `step` or adapts its step to tolerances.
 enum class Family { fixed_step, adaptive };
 
-/// Called after every accepted step [t0, t1]; dense_output() is valid on that interval.
+/// Called after every accepted step [t0, t1]; dense_output() is valid on that interval. The
+/// same hook then hands the accepted state to DynamicSystem::accept_step.
 using StepObserver = std::function<void(double t0, double t1)>;
 
 struct IntegratorStats {
@@ -111,9 +112,12 @@ class Integrator {
   double eval_event(int i, double t, ConstVecRef x) const { return events_[i].g(t, x); }
   int num_events() const { return static_cast<int>(events_.size()); }
   const StateEvent& event(int i) const { return events_[i]; }
-  /// Derived classes call this after each accepted step.
+  /// Derived classes call this after each accepted step [t0, t1], with x_ the state at t1:
+  /// first the observer (dense output over the step, the system's history still ending at
+  /// t0), then the system's DynamicSystem::accept_step(t1, x_) (sampled histories).
   void step_accepted(double t0, double t1) {
     if (observer_) observer_(t0, t1);
+    sys_.accept_step(t1, x_);
   }
 
   DynamicSystem& sys_;

@@ -1,7 +1,9 @@
 #pragma once
 // The system an integrator advances: a first-order ODE ẋ = f(t, x) whose state
-// x = [q; v] (nq + nv) lives partly on a manifold (unit quaternions), plus the second-order
-// view M(q) q̈ + F(t, q, v) = 0 that implicit structural methods (HHT-α) use.
+// x = [q; v; z] (nq + nv + nz) lives partly on a manifold (unit quaternions; z are the force
+// elements' own states, plain Euclidean), plus the second-order view M(q) q̈ + F(t, q, v) = 0
+// that implicit structural methods (HHT-α) use. After every accepted step the integrator
+// calls accept_step(t, x) (a sampled history must not see trial stages or rejected steps).
 #include <Eigen/Core>
 
 namespace scn::mbd {
@@ -20,7 +22,11 @@ class DynamicSystem {
   virtual ~DynamicSystem() = default;
   virtual int nq() const = 0;
   virtual int nv() const = 0;
-  int nx() const { return nq() + nv(); }
+  /// Additional first-order states after v (force-element states); 0 by default.
+  virtual int nz() const { return 0; }
+  int nx() const { return nq() + nv() + nz(); }
+  /// The integrator accepted x at time t (end of a step, an event step or an output time).
+  virtual void accept_step(double /*t*/, ConstVecRef /*x*/) {}
   /// ẋ = f(t, x).
   virtual void rhs(double t, ConstVecRef x, VecRef xdot) = 0;
   /// Maps x back onto the manifold (re-normalises quaternions).
@@ -39,6 +45,8 @@ class WorldSystem final : public DynamicSystem {
   explicit WorldSystem(mbd::World& w) : world_(w) {}
   int nq() const override;
   int nv() const override;
+  int nz() const override;
+  void accept_step(double t, ConstVecRef x) override;
   void rhs(double t, ConstVecRef x, VecRef xdot) override;
   void project(VecRef x) const override;
   void integrate_configuration(ConstVecRef q, ConstVecRef dv, VecRef q_out) const override;
