@@ -9,5 +9,5 @@ scn_warnings(scn)
 target_compile_definitions(scn PRIVATE SCN_VERSION="${PROJECT_VERSION}")
 # The shipped plug-ins are found next to the executable (<build>/plugins); build them with it.
 if(TARGET scn_actors)
-  add_dependencies(scn scn_actors scn_forces)
+  add_dependencies(scn scn_actors scn_forces scn_marine)
 endif()

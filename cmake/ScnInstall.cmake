@@ -17,7 +17,7 @@ install(TARGETS scn_mbd scn_plugin_api scn_plugin EXPORT scnTargets
         ARCHIVE DESTINATION lib LIBRARY DESTINATION lib INCLUDES DESTINATION include)
 install(EXPORT scnTargets NAMESPACE scn:: DESTINATION ${SCN_INSTALL_CMAKEDIR})
 if(TARGET scn_actors)
-  install(TARGETS scn_actors scn_forces LIBRARY DESTINATION ${SCN_INSTALL_PLUGINDIR})
+  install(TARGETS scn_actors scn_forces scn_marine LIBRARY DESTINATION ${SCN_INSTALL_PLUGINDIR})
 endif()
 if(TARGET scn)
   install(TARGETS scn RUNTIME DESTINATION bin)

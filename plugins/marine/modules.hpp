@@ -9,5 +9,6 @@ namespace scn::plugins {
 std::unique_ptr<plugin::ForceModuleKind> make_mooring_module();
 std::unique_ptr<plugin::ForceModuleKind> make_wind_module();
 std::unique_ptr<plugin::ForceModuleKind> make_hydrostatic_module();
+std::unique_ptr<plugin::ForceModuleKind> make_hydrodynamic_module();
 
 }  // namespace scn::plugins

@@ -1,0 +1,536 @@
+// Force module `hydrodynamic`: linear hydrodynamics of a floating body (Cummins' equation)
+//   (M + A∞) ξ̈ + ∫₀^T K(τ) ξ̇(t − τ) dτ + C ξ = F_exc(t) + F_visc + other forces
+// from frequency-domain coefficients of a BEM code (bem.hpp). ξ = the six motions of the
+// body's BEM reference point (surge, sway, heave in m along world x, y, z; roll, pitch, yaw
+// in rad), ξ̇ its velocity and angular velocity in world axes.
+//
+//   A∞        constant added inertia of the body (ForceElement::added_inertias), so that it
+//             enters the articulated-body inertias and explicit integrators stay stable.
+//   radiation convolution: K from the file's impulse response (kernel = file) or from B(ω)
+//             by the cosine transform (kernel = damping), over `memory` s, with a velocity
+//             history sampled every `memory_step` s at the accepted steps (accept_step: the
+//             sample at a grid time is interpolated linearly between the accepted states
+//             around it, so trial stages and rejected steps never enter it, and the history
+//             does not depend on the integrator's step). The last partial interval, from the
+//             newest sample to t, uses the current velocity (trapezoid).
+//             state_space: the file's realisation per degree-of-freedom pair as continuous
+//             states of the element, ż = A z + B ξ̇_j, μ_i = Σ_j C z + D ξ̇_j.
+//   restoring on: buoyancy ρ g ∇ at the body-fixed centre of buoyancy plus the linear
+//             restoring C' ξ, where C' is the file's C with the terms of a body-fixed weight
+//             and buoyancy removed; the weight itself comes from the gravity module at the
+//             body's own centre of mass. With m = ρ∇ the small-motion stiffness is the
+//             file's C. Off when the hydrostatic module supplies restoring.
+//   excitation F_j = Σ_c Re{ρ g a_c X_j(ω_c, β_c) e^{i(ω_c t − φ_c − k_c (x₀ cos β_c + y₀ sin β_c))}}
+//             over the sea's wave components, (x₀, y₀) the reference point's position where
+//             the run starts (the mean position of linear theory: a drifting body sees no
+//             Doppler shift), X
+//             interpolated linearly in ω (zero above the file's range) and heading.
+//   viscous   F_i = −(c_i + c₂_i |ξ̇_i|) ξ̇_i per degree of freedom.
+//
+// The body's user-frame axes are the BEM axes; `point` locates the BEM reference point in the
+// body's user frame; the still-water level is the sea's (z = 0 without a sea).
+#include <scn/plugin/spec.hpp>
+
+#include <Eigen/LU>
+
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <limits>
+
+#include "../common/body_util.hpp"
+#include "bem.hpp"
+#include "modules.hpp"
+
+namespace scn::plugins {
+namespace {
+
+using namespace plugin;
+namespace d = plugin::dim;
+using marine::Mat66;
+using Vec6b = Eigen::Matrix<double, 6, 1>;  // BEM order [force; moment] or [velocity; angular velocity]
+
+enum class Radiation { off, convolution, state_space };
+
+struct HydroParams {
+  std::string who;
+  mbd::BodyRef body;
+  mbd::Vec3 point = mbd::Vec3::Zero();  // BEM reference point, user frame
+  double rho = 1025.0, g = 9.80665, level = 0.0;
+  Radiation radiation = Radiation::convolution;
+  bool restoring = true;
+  double memory = 60.0, memory_step = 0.05;
+  Vec6b linear = Vec6b::Zero(), quadratic = Vec6b::Zero();
+};
+
+/// Stiffness of a vertical force f (N, + up) at a body point r about the reference point, for
+/// small rotations a: δM = −K a with K = f (r_z I − r ẑᵀ) (rows: moments, columns: rotations).
+Eigen::Matrix3d point_force_stiffness(double f, const Eigen::Vector3d& r) {
+  Eigen::Matrix3d K = f * r.z() * Eigen::Matrix3d::Identity();
+  K.col(2) -= f * r;
+  return K;
+}
+
+class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
+ public:
+  Hydrodynamic(std::string name, const HydroParams& p, const marine::BemData& data, int ib,
+               const std::vector<Mat66>* kernel, const std::vector<double>* kernel_time, const Environment& env)
+      : ForceElement(std::move(name)), p_(p) {
+    const marine::BemBody& b = data.bodies[static_cast<size_t>(ib)];
+    const double rg = p.rho * p.g;
+    a_inf_ = p.rho * b.added_mass_inf;
+    a_inf_ = 0.5 * (a_inf_ + a_inf_.transpose()).eval();
+    volume_ = b.volume;
+    cb_user_ = p.point + b.cb;
+    // C' = ρ g C_file − K(buoyancy at cb) − K(weight ρ∇g at cg, the term a BEMIO file includes).
+    stiffness_ = rg * b.stiffness;
+    if (b.has_stiffness) {
+      stiffness_.block<3, 3>(3, 3) -= point_force_stiffness(rg * b.volume, b.cb);
+      stiffness_.block<3, 3>(3, 3) -= point_force_stiffness(-rg * b.volume, b.cg);
+    } else if (p.restoring) {
+      throw SettingError(p.who + ": " + data.source + " has no restoring matrix; set restoring = off and use "
+                         "the hydrostatic module");
+    }
+    if (p.radiation == Radiation::convolution) build_convolution(*kernel, *kernel_time);
+    if (p.radiation == Radiation::state_space) build_state_space(b);
+    build_excitation(data, b, env);
+  }
+
+  std::optional<double> observable(std::string_view name) const override {
+    if (name == "radiation_force") return radiation_(2);
+    if (name == "excitation_force") return excitation_(2);
+    if (name == "restoring_force") return restoring_(2);
+    if (name == "viscous_force") return viscous_(2);
+    return std::nullopt;
+  }
+
+ private:
+  // ---- set-up ----
+  void build_convolution(const std::vector<Mat66>& K, const std::vector<double>& tk) {
+    const double dt = p_.memory_step;
+    n_ = std::max(2, static_cast<int>(std::lround(p_.memory / dt)));
+    // Resample K on the history grid (linear between the kernel's samples, zero past its end).
+    std::vector<Mat66> Kg(static_cast<size_t>(n_) + 1, Mat66::Zero());
+    for (int n = 0; n <= n_; ++n) {
+      const double s = n * dt;
+      if (s > tk.back()) break;
+      const size_t k = static_cast<size_t>(std::upper_bound(tk.begin(), tk.end(), s) - tk.begin());
+      if (k == 0) Kg[n] = K.front();
+      else if (k >= tk.size()) Kg[n] = K.back();
+      else {
+        const double th = (s - tk[k - 1]) / (tk[k] - tk[k - 1]);
+        Kg[n] = (1.0 - th) * K[k - 1] + th * K[k];
+      }
+      Kg[n] *= p_.rho;
+    }
+    k0_ = Kg[0];
+    double kmax = 0.0;
+    for (const auto& M : Kg) kmax = std::max(kmax, M.cwiseAbs().maxCoeff());
+    // Only pairs with a kernel (a symmetric body has 10 of 36).
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        double m = 0.0;
+        for (const auto& M : Kg) m = std::max(m, std::abs(M(i, j)));
+        if (!(m > 1e-12 * kmax)) continue;
+        Pair pr;
+        pr.i = i;
+        pr.j = j;
+        pr.w0.resize(n_);
+        pr.w1.resize(n_);
+        pr.k.resize(n_ + 1);
+        for (int n = 0; n < n_; ++n) {
+          const double w = (n == 0 ? 0.5 : 1.0) * dt;  // trapezoid
+          pr.w0(n) = w * Kg[n](i, j);
+          pr.w1(n) = w * Kg[n + 1](i, j);
+        }
+        for (int n = 0; n <= n_; ++n) pr.k(n) = Kg[n](i, j);
+        pairs_.push_back(std::move(pr));
+      }
+    // History: newest sample at hist_[j](pos_), older ones after it; mirrored so that the
+    // n_ most recent samples are always contiguous.
+    for (auto& h : hist_) h = Eigen::VectorXd::Zero(2 * n_);
+    pos_ = n_;
+  }
+
+  void build_state_space(const marine::BemBody& b) {
+    if (b.state_space.empty())
+      throw SettingError(p_.who + ": the file has no state-space realisation of the radiation kernel; use "
+                         "radiation = convolution");
+    int off = 0;
+    for (const auto& s : b.state_space) {
+      Ss q{s.i, s.j, off, static_cast<int>(s.A.rows()), s.A, p_.rho * s.B, s.C, p_.rho * s.D};
+      off += q.n;
+      ss_.push_back(std::move(q));
+    }
+    nz_ = off;
+  }
+
+  void build_excitation(const marine::BemData& data, const marine::BemBody& b, const Environment& env) {
+    if (!env.sea.present || !env.sea.waves) return;
+    const auto& comps = env.sea.waves->components();
+    const size_t nw = data.omega.size(), nh = data.headings.size();
+    const double two_pi = 2.0 * M_PI;
+    for (const auto& c : comps) {
+      Comp e;
+      e.omega = c.omega;
+      e.k = c.wavenumber;
+      e.cb = std::cos(c.heading);
+      e.sb = std::sin(c.heading);
+      e.phase = c.phase;
+      // Heading weights (linear between the file's headings).
+      size_t h0 = 0, h1 = 0;
+      double th = 0.0;
+      if (nh == 1) {
+        const double diff = std::remainder(c.heading - data.headings[0], two_pi);
+        if (std::abs(diff) > 1e-6)
+          throw SettingError(p_.who + ": " + data.source + " has excitation for the heading " +
+                             std::to_string(data.headings[0] * 180.0 / M_PI) + " deg only; a wave travels at " +
+                             std::to_string(c.heading * 180.0 / M_PI) + " deg");
+      } else {
+        double beta = data.headings[0] + std::fmod(std::fmod(c.heading - data.headings[0], two_pi) + two_pi, two_pi);
+        if (beta > data.headings.back() + 1e-9) {
+          if (std::abs(beta - two_pi - data.headings[0]) < 1e-9) beta = data.headings[0];
+          else
+            throw SettingError(p_.who + ": a wave travels at " + std::to_string(c.heading * 180.0 / M_PI) +
+                               " deg, outside the headings of " + data.source);
+        }
+        h1 = static_cast<size_t>(std::upper_bound(data.headings.begin(), data.headings.end(), beta) -
+                                 data.headings.begin());
+        if (h1 >= nh) h1 = nh - 1;
+        h0 = h1 - 1;
+        th = std::clamp((beta - data.headings[h0]) / (data.headings[h1] - data.headings[h0]), 0.0, 1.0);
+      }
+      auto at = [&](size_t h) {
+        Eigen::Matrix<std::complex<double>, 6, 1> X = Eigen::Matrix<std::complex<double>, 6, 1>::Zero();
+        const double w = c.omega;
+        if (w > data.omega.back()) return X;
+        size_t k1 = static_cast<size_t>(std::upper_bound(data.omega.begin(), data.omega.end(), w) - data.omega.begin());
+        double s = 0.0;
+        if (k1 == 0) k1 = 1;  // below the range: the first frequency
+        else if (k1 >= nw) k1 = nw - 1, s = 1.0;
+        else s = (w - data.omega[k1 - 1]) / (data.omega[k1] - data.omega[k1 - 1]);
+        if (w < data.omega.front()) s = 0.0;
+        for (int dof = 0; dof < 6; ++dof)
+          X(dof) = (1.0 - s) * b.x(dof, static_cast<int>(h), static_cast<int>(k1 - 1), static_cast<int>(nw)) +
+                   s * b.x(dof, static_cast<int>(h), static_cast<int>(k1), static_cast<int>(nw));
+        return X;
+      };
+      const auto X = nh == 1 ? at(0) : Eigen::Matrix<std::complex<double>, 6, 1>((1.0 - th) * at(h0) + th * at(h1));
+      for (int dof = 0; dof < 6; ++dof) {
+        const std::complex<double> v = p_.rho * p_.g * c.amplitude * X(dof);
+        e.re(dof) = v.real();
+        e.im(dof) = v.imag();
+      }
+      comps_.push_back(e);
+    }
+  }
+
+  // ---- element interface ----
+  int do_num_states() const override { return nz_; }
+
+  std::vector<AddedInertia> do_added_inertias() const override {
+    // BEM order [translation; rotation] → spatial order [angular; linear].
+    mbd::Mat6 I;
+    I.topLeftCorner<3, 3>() = a_inf_.bottomRightCorner<3, 3>();
+    I.topRightCorner<3, 3>() = a_inf_.bottomLeftCorner<3, 3>();
+    I.bottomLeftCorner<3, 3>() = a_inf_.topRightCorner<3, 3>();
+    I.bottomRightCorner<3, 3>() = a_inf_.topLeftCorner<3, 3>();
+    return {AddedInertia{p_.body, I, p_.point}};
+  }
+
+  Vec6b velocity(const mbd::World& w) const {
+    Vec6b u;
+    u.head<3>() = w.point_velocity(p_.body, p_.point);
+    u.tail<3>() = angular_velocity(w, p_.body);
+    return u;
+  }
+
+  void record(double t, const Vec6b& u) {
+    // Grid samples in (t_prev_, t], linear between the accepted states (t_prev_, u_prev_) and (t, u).
+    while (started_ && t_next_ <= t + 1e-12 * std::max(1.0, std::abs(t))) {
+      const double th = t > t_prev_ ? (t_next_ - t_prev_) / (t - t_prev_) : 1.0;
+      push((1.0 - th) * u_prev_ + th * u);
+      t_last_ = t_next_;
+      t_next_ = t_start_ + (++count_) * p_.memory_step;
+    }
+    t_prev_ = t;
+    u_prev_ = u;
+  }
+
+  void push(const Vec6b& u) {
+    if (--pos_ < 0) pos_ = n_ - 1;
+    for (int j = 0; j < 6; ++j) {
+      hist_[j](pos_) = u(j);
+      hist_[j](pos_ + n_) = u(j);
+    }
+    // The sums that stay constant until the next sample.
+    s0_.setZero();
+    s1_.setZero();
+    for (const Pair& pr : pairs_) {
+      const auto h = hist_[pr.j].segment(pos_, n_);
+      s0_(pr.i) += pr.w0.dot(h);
+      s1_(pr.i) += pr.w1.dot(h);
+    }
+  }
+
+  void start(double t, const Vec6b& u) {
+    started_ = true;
+    t_start_ = t;
+    count_ = 0;
+    t_next_ = t;
+    t_prev_ = t;
+    u_prev_ = u;
+    for (auto& h : hist_) h.setZero();
+    pos_ = n_;
+    record(t, u);
+  }
+
+  void do_accept_step(const mbd::World& w, double t) override {
+    if (p_.radiation != Radiation::convolution || !enabled()) return;
+    const Vec6b u = velocity(w);
+    if (!started_ || t < t_start_ || t < t_prev_ - 1e-12) {
+      start(t, u);  // first call, or the run was restarted from an earlier time
+      return;
+    }
+    record(t, u);
+  }
+
+  Vec6b memory_force(double t, const Vec6b& u) const {
+    // μ(t) = ∫₀^σ K(s) ξ̇(t − s) ds + Σ_n Δ w_n K(σ + nΔ) ξ̇_{J−n},  σ = t − t_J.
+    const double dt = p_.memory_step;
+    const double sigma = std::max(0.0, t - t_last_);
+    const Vec6b uj = newest();
+    Vec6b mu;
+    if (sigma <= dt) {
+      const double th = sigma / dt;
+      mu = (1.0 - th) * s0_ + th * s1_;
+      const Mat66 ks = (1.0 - th) * k0_ + th * k1();
+      mu += 0.5 * sigma * (k0_ * u + ks * uj);
+    } else {
+      // Samples are missing (no accept_step since t_J): evaluate the sum at the shifted times.
+      mu.setZero();
+      for (const Pair& pr : pairs_) {
+        double acc = 0.0;
+        for (int n = 0; n < n_; ++n) {
+          const double s = (sigma + n * dt) / dt;
+          const int k = static_cast<int>(s);
+          if (k >= n_) break;
+          const double th = s - k;
+          acc += (n == 0 ? 0.5 : 1.0) * dt * ((1.0 - th) * pr.k(k) + th * pr.k(k + 1)) * hist_[pr.j](pos_ + n);
+        }
+        mu(pr.i) += acc;
+      }
+      const double s = sigma / dt;
+      Mat66 ks = Mat66::Zero();
+      const int k = static_cast<int>(s);
+      if (k < n_)
+        for (const Pair& pr : pairs_) ks(pr.i, pr.j) = (1.0 - (s - k)) * pr.k(k) + (s - k) * pr.k(k + 1);
+      mu += 0.5 * sigma * (k0_ * u + ks * uj);
+    }
+    return mu;
+  }
+  Vec6b newest() const {
+    Vec6b u;
+    for (int j = 0; j < 6; ++j) u(j) = hist_[j](pos_);
+    return u;
+  }
+  Mat66 k1() const {
+    Mat66 K = Mat66::Zero();
+    for (const Pair& pr : pairs_) K(pr.i, pr.j) = pr.k(1);
+    return K;
+  }
+
+  void do_apply_with_states(const mbd::World& w, double t, mbd::ConstVecRef z, mbd::ForceAccumulator& acc) override {
+    const Vec6b u = velocity(w);
+    const mbd::Vec3 pos = w.point_position(p_.body, p_.point);
+    if (!origin_set_ || t < t_origin_) {  // the mean position of linear theory: where the run starts
+      origin_ = pos;
+      t_origin_ = t;
+      origin_set_ = true;
+    }
+    // Radiation memory.
+    radiation_.setZero();
+    if (p_.radiation == Radiation::convolution) {
+      if (!started_ || t < t_prev_ - 1e-12 * std::max(1.0, std::abs(t))) start(t, u);  // first call, or a restart
+      radiation_ = -memory_force(t, u);
+    } else if (p_.radiation == Radiation::state_space) {
+      for (const Ss& s : ss_) radiation_(s.i) -= s.C.dot(z.segment(s.off, s.n)) + s.D * u(s.j);
+    }
+    // Restoring.
+    restoring_.setZero();
+    if (p_.restoring) {
+      const mbd::Vec3 rpy = w.body_euler_angles(p_.body);
+      Vec6b xi;
+      xi << pos.x(), pos.y(), pos.z() - p_.level, rpy.x(), rpy.y(), rpy.z();
+      restoring_ = -stiffness_ * xi;
+      const double fb = p_.rho * p_.g * volume_;
+      acc.add_force_at_body_point(p_.body, mbd::Vec3(0.0, 0.0, fb), cb_user_);
+      restoring_(2) += fb;  // reported with the linear part; applied at the centre of buoyancy
+    }
+    // Excitation.
+    excitation_.setZero();
+    for (const Comp& c : comps_) {
+      const double th = c.omega * t - c.phase - c.k * (origin_.x() * c.cb + origin_.y() * c.sb);
+      const double ct = std::cos(th), st = std::sin(th);
+      excitation_ += c.re * ct - c.im * st;
+    }
+    // Viscous damping.
+    viscous_ = -(p_.linear.array() + p_.quadratic.array() * u.array().abs()).matrix().cwiseProduct(u);
+    Vec6b F = radiation_ + excitation_ + viscous_;
+    if (p_.restoring) {
+      F += restoring_;
+      F(2) -= p_.rho * p_.g * volume_;  // applied above
+    }
+    acc.add_force_at_world_point(p_.body, F.head<3>(), pos);
+    acc.add_world_torque(p_.body, F.tail<3>());
+  }
+
+  void do_state_derivative(const mbd::World& w, double, mbd::ConstVecRef z, mbd::VecRef zdot) const override {
+    const Vec6b u = velocity(w);
+    for (const Ss& s : ss_) zdot.segment(s.off, s.n) = s.A * z.segment(s.off, s.n) + s.B * u(s.j);
+  }
+
+  struct Pair {
+    int i = 0, j = 0;
+    Eigen::VectorXd w0, w1, k;  // weighted K_ij(nΔ), K_ij((n+1)Δ); K_ij(nΔ)
+  };
+  struct Ss {
+    int i, j, off, n;
+    Eigen::MatrixXd A;
+    Eigen::VectorXd B;
+    Eigen::RowVectorXd C;
+    double D;
+  };
+  struct Comp {
+    double omega = 0, k = 0, cb = 1, sb = 0, phase = 0;
+    Vec6b re = Vec6b::Zero(), im = Vec6b::Zero();
+  };
+
+  HydroParams p_;
+  Mat66 a_inf_ = Mat66::Zero(), stiffness_ = Mat66::Zero(), k0_ = Mat66::Zero();
+  double volume_ = 0.0;
+  mbd::Vec3 cb_user_ = mbd::Vec3::Zero();
+  // convolution
+  int n_ = 0, pos_ = 0;
+  std::vector<Pair> pairs_;
+  std::array<Eigen::VectorXd, 6> hist_;
+  Vec6b s0_ = Vec6b::Zero(), s1_ = Vec6b::Zero(), u_prev_ = Vec6b::Zero();
+  bool started_ = false, origin_set_ = false;
+  mbd::Vec3 origin_ = mbd::Vec3::Zero();
+  double t_origin_ = 0.0;
+  double t_start_ = 0, t_next_ = 0, t_prev_ = 0, t_last_ = 0;
+  long count_ = 0;
+  // state space
+  std::vector<Ss> ss_;
+  int nz_ = 0;
+  std::vector<Comp> comps_;
+  // last evaluation (BEM order)
+  Vec6b radiation_ = Vec6b::Zero(), excitation_ = Vec6b::Zero(), restoring_ = Vec6b::Zero(),
+        viscous_ = Vec6b::Zero();
+};
+
+class HydrodynamicModule final : public ForceModuleKind {
+ public:
+  HydrodynamicModule() {
+    m_.name = "hydrodynamic";
+    m_.target = TargetKind::body;
+    m_.description =
+        "linear hydrodynamics of a floating body (Cummins' equation) from BEM coefficients: added mass A∞, "
+        "radiation memory, hydrostatic restoring and wave excitation";
+    m_.settings = {
+        text("file").required().describe("BEM coefficients: a BEMIO .h5 file (WEC-Sim) or a WAMIT .1 file "
+                                         "(with the .3 of the same name)"),
+        quantity("body_index", d::none).default_value(1).min(1).describe("body of the file (1 = body1)"),
+        vector3("point", d::length).describe("the BEM reference point in the body's frame (m); default origin"),
+        symbol("radiation", {"convolution", "state_space", "off"}).describe(
+            "radiation memory: convolution of K with the velocity history (default), the file's state-space "
+            "realisation, or none"),
+        symbol("kernel", {"file", "damping"}).describe(
+            "K(t): the file's impulse response (default) or the cosine transform of B(ω)"),
+        quantity("memory", d::time).default_value(60.0).min(0.1).describe("convolution memory T (s)"),
+        quantity("memory_step", d::time).default_value(0.05).min(1e-4).describe(
+            "interval of the velocity history (s), independent of the integrator's step"),
+        symbol("restoring", {"on", "off"}).describe(
+            "hydrostatic restoring from the file (default on; off when the hydrostatic module is used)"),
+        symbol("excitation", {"on", "off"}).describe("wave excitation from the file (default on)"),
+        quantity("density", d::density).default_value(0.0).min(0.0).describe(
+            "ρ (kg/m³); 0: the sea's density, or the file's without a sea"),
+        vector3("linear_damping", d::damping).describe("c: F_i = −c_i ξ̇_i for surge, sway, heave (N·s/m)"),
+        vector3("angular_damping", d::torque * d::time / d::angle).describe(
+            "c: M_i = −c_i ξ̇_i for roll, pitch, yaw (N·m·s/rad)"),
+        vector3("quadratic_damping", d::mass / d::length).describe(
+            "c₂: F_i = −c₂_i |ξ̇_i| ξ̇_i for surge, sway, heave (N·s²/m²)"),
+        vector3("angular_quadratic_damping", d::inertia / d::angle.pow(2)).describe(
+            "c₂: M_i = −c₂_i |ξ̇_i| ξ̇_i for roll, pitch, yaw (N·m·s²/rad²)"),
+    };
+    m_.observables = {
+        observable("radiation_force", d::force, "heave component of the radiation memory force (N)"),
+        observable("excitation_force", d::force, "heave component of the wave excitation force (N)"),
+        observable("restoring_force", d::force, "heave component of buoyancy and linear restoring (N)"),
+        observable("viscous_force", d::force, "heave component of the viscous damping force (N)"),
+    };
+  }
+  const ForceModuleManifest& manifest() const override { return m_; }
+
+  std::unique_ptr<mbd::ForceElement> create(const mbd::World& w, const std::string& instance, const Target& t,
+                                            const Settings& s, const Environment& env) const override {
+    const std::string who = "hydrodynamic '" + instance + "'";
+    check_settings(who, m_.settings, s);
+    HydroParams p;
+    p.who = who;
+    p.body = require_body(t, who);
+    auto sym = [&](const char* k, const char* fallback) { return s.has(k) ? s.get(k).text : std::string(fallback); };
+    auto vec = [&](const char* k) { return s.has(k) ? to_vec(s.get(k).vector) : mbd::Vec3::Zero(); };
+    p.point = vec("point");
+    const std::string file = s.get("file").text;
+    marine::BemData data;
+    try {
+      data = marine::read_bem(file);
+    } catch (const marine::BemError& e) {
+      throw SettingError(who + ": " + e.what());
+    }
+    const double bi = number_or_default(m_.settings, s, "body_index");
+    const int ib = static_cast<int>(bi) - 1;
+    if (bi != std::floor(bi) || ib >= static_cast<int>(data.bodies.size()))
+      throw SettingError(who + ": body_index = " + std::to_string(bi) + " but " + file + " holds " +
+                         std::to_string(data.bodies.size()) + " bodies");
+    const double rho = number_or_default(m_.settings, s, "density");
+    p.rho = rho > 0.0 ? rho : (env.sea.present ? env.sea.density : data.rho);
+    p.g = env.gravity;
+    p.level = env.sea.present ? env.sea.level : 0.0;
+    const std::string rad = sym("radiation", "convolution");
+    p.radiation = rad == "off" ? Radiation::off : rad == "state_space" ? Radiation::state_space : Radiation::convolution;
+    p.restoring = sym("restoring", "on") == "on";
+    p.memory = number_or_default(m_.settings, s, "memory");
+    p.memory_step = number_or_default(m_.settings, s, "memory_step");
+    if (p.memory_step > p.memory / 2) throw SettingError(who + ": memory_step must be at most half of memory");
+    p.linear << vec("linear_damping"), vec("angular_damping");
+    p.quadratic << vec("quadratic_damping"), vec("angular_quadratic_damping");
+    Environment e = env;
+    if (sym("excitation", "on") == "off") e.sea.waves.reset();
+    (void)w;
+    // Radiation kernel.
+    const marine::BemBody& b = data.bodies[static_cast<size_t>(ib)];
+    std::vector<Mat66> K;
+    std::vector<double> tk;
+    if (p.radiation == Radiation::convolution) {
+      if (sym("kernel", "file") == "file" && !b.irf.empty()) {
+        K = b.irf;
+        tk = b.irf_time;
+      } else {
+        for (double s0 = 0.0; s0 <= p.memory + 1e-9; s0 += p.memory_step) tk.push_back(s0);
+        K = marine::impulse_response_from_damping(data, ib, tk);
+      }
+    }
+    return std::make_unique<Hydrodynamic>(instance, p, data, ib, &K, &tk, e);
+  }
+
+ private:
+  ForceModuleManifest m_;
+};
+
+}  // namespace
+
+std::unique_ptr<plugin::ForceModuleKind> make_hydrodynamic_module() { return std::make_unique<HydrodynamicModule>(); }
+
+}  // namespace scn::plugins
