@@ -31,6 +31,7 @@
 // body's user frame; the still-water level is the sea's (z = 0 without a sea).
 #include <scn/plugin/spec.hpp>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <cmath>
@@ -156,8 +157,18 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
     if (b.state_space.empty())
       throw SettingError(p_.who + ": the file has no state-space realisation of the radiation kernel; use "
                          "radiation = convolution");
+    // Pairs with a negligible kernel are left out (the yaw fit of an axisymmetric body is noise
+    // and need not be stable); a realisation with an eigenvalue of A not in the left half-plane
+    // is refused: it would grow without bound.
+    double kmax = 0.0;
+    for (const auto& s : b.state_space) kmax = std::max(kmax, std::abs(s.C.dot(s.B)) + std::abs(s.D));
     int off = 0;
     for (const auto& s : b.state_space) {
+      if (!(std::abs(s.C.dot(s.B)) + std::abs(s.D) > 1e-6 * kmax)) continue;
+      const Eigen::VectorXcd ev = s.A.eigenvalues();
+      if (ev.real().maxCoeff() >= 0.0)
+        throw SettingError(p_.who + ": the file's state-space realisation of K" + std::to_string(s.i + 1) +
+                           std::to_string(s.j + 1) + " is unstable; use radiation = convolution");
       Ss q{s.i, s.j, off, static_cast<int>(s.A.rows()), s.A, p_.rho * s.B, s.C, p_.rho * s.D};
       off += q.n;
       ss_.push_back(std::move(q));
