@@ -21,7 +21,6 @@ const char* kind_name(plugin::ValueKind k) {
     case plugin::ValueKind::vector3: return "vector3";
     case plugin::ValueKind::symbol: return "symbol";
     case plugin::ValueKind::reference: return "reference";
-    case plugin::ValueKind::text: return "text";
   }
   return "?";
 }

@@ -67,7 +67,7 @@ void Hydrodynamic(benchmark::State& state, const char* radiation) {
   world.add_force(std::make_unique<mbd::Gravity>(mbd::Vec3(0, 0, -env.gravity)));
   plugin::Settings s;
   plugin::Settings::Value v;
-  v.kind = plugin::ValueKind::text;
+  v.kind = plugin::ValueKind::symbol;
   v.text = SCN_SPHERE_H5;
   s.set("file", v);
   v.kind = plugin::ValueKind::symbol;

@@ -1016,18 +1016,6 @@ bool Resolver::setting(int file, const ast::Property& p, const plugin::SettingSp
       }
       out.symbol = v.text;
       return true;
-    case ValueKind::text: {
-      if (v.kind != Value::Kind::string) {
-        diags_.error("L08", v.loc, "'" + spec.name + "' needs a string in double quotes (e.g. a file path)");
-        return false;
-      }
-      // A relative path is relative to the script that wrote it.
-      const fs::path given(v.text);
-      out.symbol = given.is_relative() && !v.text.empty()
-                       ? (fs::path(out_.sources.file(file).path).parent_path() / given).lexically_normal().string()
-                       : v.text;
-      return true;
-    }
   }
   return false;
 }

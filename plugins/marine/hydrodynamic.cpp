@@ -29,6 +29,7 @@
 //
 // The body's user-frame axes are the BEM axes; `point` locates the BEM reference point in the
 // body's user frame; the still-water level is the sea's (z = 0 without a sea).
+#include <scn/plugin/check.hpp>
 #include <scn/plugin/spec.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -449,7 +450,7 @@ class HydrodynamicModule final : public ForceModuleKind {
         "linear hydrodynamics of a floating body (Cummins' equation) from BEM coefficients: added mass A∞, "
         "radiation memory, hydrostatic restoring and wave excitation";
     m_.settings = {
-        text("file").required().describe("BEM coefficients: a BEMIO .h5 file (WEC-Sim) or a WAMIT .1 file "
+        symbol("file", {}).required().describe("BEM coefficients: a BEMIO .h5 file (WEC-Sim) or a WAMIT .1 file "
                                          "(with the .3 of the same name)"),
         quantity("body_index", d::none).default_value(1).min(1).describe("body of the file (1 = body1)"),
         vector3("point", d::length).describe("the BEM reference point in the body's frame (m); default origin"),

@@ -93,8 +93,10 @@ void Host::create_behaviours() {
 
 void Host::evaluate(double t, solve::ConstVecRef x) {
   mbd::World& w = plant_.world;
-  const int nq = w.nq();
-  if (w.time() == t && w.q().size() == nq && w.q() == x.head(nq) && w.v() == x.tail(w.nv())) return;
+  const int nq = w.nq(), nv = w.nv(), nz = w.nz();
+  if (w.forces_current() && w.time() == t && w.q().size() == nq && w.q() == x.head(nq) && w.v() == x.segment(nq, nv) &&
+      (nz == 0 || w.z() == x.tail(nz)))
+    return;
   w.update(t, x);
 }
 

@@ -60,7 +60,7 @@ class OneWave final : public plugin::WaveField {
 
 Settings::Value text(const std::string& s) {
   Settings::Value v;
-  v.kind = plugin::ValueKind::text;
+  v.kind = plugin::ValueKind::symbol;
   v.text = s;
   return v;
 }

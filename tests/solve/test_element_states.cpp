@@ -1,7 +1,9 @@
 // Continuous states owned by force elements: integrated with the bodies' states by every
-// integrator, seen by state events, restored by reset; accept_step once per accepted step.
+// integrator, seen by state events, restored by reset; accept_step once per accepted step,
+// after the step observer on the same hook.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "solve_support.hpp"
@@ -124,8 +126,37 @@ TEST_P(ElementStates, ResetRestoresThem) {
   EXPECT_EQ(integ->state(), first) << "a reset run repeats the first";
 }
 
+// One step hook: the observer sees the step [t0, t1] first (the elements' history still ends
+// at t0, dense output of z follows the closed form inside the step), then accept_step(t1).
+TEST_P(ElementStates, ObserverThenAcceptStepOnOneHook) {
+  Fixture f;
+  solve::IntegratorOptions o;
+  o.step = 1e-2;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  auto integ = solve::make_integrator(GetParam(), *f.sys, o);
+  integ->reset(0.0, f.world.initial_state());
+  int observed = 0;
+  double worst = 0.0;
+  VecX xm(f.world.nx());
+  integ->set_step_observer([&](double t0, double t1) {
+    ++observed;
+    EXPECT_LT(t0, t1);
+    if (f.push->accepted > 0) EXPECT_DOUBLE_EQ(f.push->last_accept, t0);
+    else EXPECT_EQ(t0, 0.0);
+    const double tm = 0.5 * (t0 + t1);
+    integ->dense_output(tm, xm);
+    worst = std::max(worst, std::abs(xm(2) - kF0 * std::exp(-tm / kTau)));
+  });
+  integ->advance(1.0);
+  EXPECT_EQ(observed, f.push->accepted);
+  EXPECT_DOUBLE_EQ(f.push->last_accept, 1.0);
+  EXPECT_LT(worst, (first_order(GetParam()) ? 5e-2 : 1e-3) * kF0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Integrators, ElementStates,
-                         ::testing::Values("rk4", "euler", "semi_implicit_euler", "ab4", "cvode_bdf", "arkode_erk"));
+                         ::testing::Values("rk4", "euler", "semi_implicit_euler", "ab2", "ab4", "cvode_bdf",
+                                           "cvode_adams", "arkode_erk", "arkode_dirk"));
 
 TEST(ElementStates, EulerIsFirstOrderAndRk4Converges) {
   Fixture f;

@@ -182,6 +182,7 @@ void World::evaluate_forces(double t, ConstVecRef x) {
   tau_ = tau_input_ - damping_.cwiseProduct(v_);
   actuation_.setZero();
   apply_forces(t);
+  forces_current_ = true;
 }
 
 void World::apply_forces(double t) {
@@ -230,6 +231,7 @@ void World::accept_step(double t, ConstVecRef x) {
     forward_kinematics(m, *data_[k], x.segment(q_off_[k], m.nq()), x.segment(nq_ + v_off_[k], m.nv()));
   }
   for (auto& f : forces_) f->accept_step(*this, t);
+  forces_current_ = false;
 }
 
 void World::mass_matrix(ConstVecRef q, Eigen::Ref<MatX> M) {
@@ -243,6 +245,7 @@ void World::mass_matrix(ConstVecRef q, Eigen::Ref<MatX> M) {
 }
 
 void World::generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F) {
+  forces_current_ = false;  // accelerations are not computed here
   t_ = t;
   q_ = q;
   v_ = v;

@@ -213,8 +213,10 @@ class World final {
   /// Re-normalises quaternions in x.
   void normalize(VecRef x) const;
   /// The integrator accepted x at time t: kinematics at (t, x), then every element's
-  /// accept_step (no force evaluation).
+  /// accept_step (no force evaluation: forces_current() is false until the next update).
   void accept_step(double t, ConstVecRef x);
+  /// Whether forces and element outputs belong to (time(), q(), v(), z()).
+  bool forces_current() const { return forces_current_; }
 
   // ---- observables (after update / rhs / accelerations) ----
   double time() const { return t_; }
@@ -254,6 +256,7 @@ class World final {
   VecX damping_;     ///< joint damping per velocity coordinate
   ForceAccumulator acc_;
   double t_ = 0.0;
+  bool forces_current_ = false;
 };
 
 inline void ForceAccumulator::add_internal_wrench(BodyRef b, const Vec6& f) {

@@ -27,8 +27,7 @@ enum class ValueKind {
   quantity,  // a number with a dimension (scalar)
   vector3,   // three numbers sharing one dimension
   symbol,    // one of `choices`
-  reference,  // a name in the model (a body point, a body)
-  text        // a string literal, e.g. a file path (relative paths: against the script's folder)
+  reference  // a name in the model (a body point, a body)
 };
 
 struct SettingSpec {

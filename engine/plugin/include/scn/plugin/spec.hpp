@@ -40,8 +40,6 @@ inline Spec symbol(std::string name, std::vector<std::string> choices) {
 }
 /// A name in the model: a body point ("Body.point"), a body, a force-module instance.
 inline Spec reference(std::string name) { return Spec(std::move(name), ValueKind::reference); }
-/// A string literal ("…"), e.g. a file path; Settings::Value::text holds it.
-inline Spec text(std::string name) { return Spec(std::move(name), ValueKind::text); }
 
 inline ObservableSpec observable(std::string name, Dimension d, std::string description = {},
                                  bool per_coordinate = false) {
