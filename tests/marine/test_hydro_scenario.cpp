@@ -146,7 +146,9 @@ TEST_P(HydroScenario, HeavePeriodAndReplay) {
   Loaded l = load(shipped, GetParam());
   ASSERT_EQ(l.loaded.diagnostics.error_count(), 0u);
   runtime::Simulation sim(runtime::compile(l.loaded.doc, &l.loaded.sources, shipped.manifests()), shipped.factories());
-  if (std::string(GetParam()) == "state_space") EXPECT_GT(sim.world().nz(), 0) << "the realisation's states are in x";
+  if (std::string(GetParam()) == "state_space") {
+    EXPECT_GT(sim.world().nz(), 0) << "the realisation's states are in x";
+  }
   runtime::RunOptions o;
   o.record_interval = 0.01;
   o.output_dir = (l.dir / "a").string();

@@ -142,8 +142,11 @@ TEST_P(ElementStates, ObserverThenAcceptStepOnOneHook) {
   integ->set_step_observer([&](double t0, double t1) {
     ++observed;
     EXPECT_LT(t0, t1);
-    if (f.push->accepted > 0) EXPECT_DOUBLE_EQ(f.push->last_accept, t0);
-    else EXPECT_EQ(t0, 0.0);
+    if (f.push->accepted > 0) {
+      EXPECT_DOUBLE_EQ(f.push->last_accept, t0);
+    } else {
+      EXPECT_EQ(t0, 0.0);
+    }
     const double tm = 0.5 * (t0 + t1);
     integ->dense_output(tm, xm);
     worst = std::max(worst, std::abs(xm(2) - kF0 * std::exp(-tm / kTau)));
