@@ -12,7 +12,7 @@ if(NOT SCN_SPHERE_H5)
 endif()
 scn_add_test(scn_marine_tests
   SOURCES test_mooring.cpp test_wind.cpp test_hydrostatic.cpp test_bem.cpp test_hydrodynamic.cpp
-  DEPS scn_plugin scn_marine_static scn_forces_static scn_env scn_solve scn_mbd)
+  DEPS scn_test_scratch scn_plugin scn_marine_static scn_forces_static scn_env scn_solve scn_mbd)
 target_compile_options(scn_marine_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)
 target_include_directories(scn_marine_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/marine)
 target_compile_definitions(scn_marine_tests PRIVATE SCN_SPHERE_H5="${SCN_SPHERE_H5}")

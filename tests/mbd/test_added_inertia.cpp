@@ -1,11 +1,15 @@
 // A constant added spatial inertia per body (World::add_body_inertia): every algorithm sees
-// the same inertia, and adding a point mass as an added inertia equals a heavier body.
+// the same inertia (hybrid dynamics with prescribed joints too), and adding a point mass as an
+// added inertia equals a heavier body.
+#include <scn/mbd/hybrid.hpp>
 #include <scn/mbd/world.hpp>
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+
+#include <vector>
 
 #include "test_models.hpp"
 
@@ -70,6 +74,33 @@ TEST_P(AddedInertiaTree, AbaEqualsCrbaSolveAndRneaInverts) {
   crba(m, bare, q);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M - bare.M);
   EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9 * M.norm());
+}
+
+// Hybrid dynamics (prescribed joints) sees the added inertia as ABA, CRBA and RNEA do: the
+// efforts it returns, applied to ABA, reproduce its accelerations, and M q̈ + C = τ with M from
+// CRBA (both with the added inertias).
+TEST_P(AddedInertiaTree, HybridDynamicsUsesTheAddedInertia) {
+  std::mt19937 rng(700 + GetParam());
+  World w;
+  const int mb = w.add_multibody(Model(scn::test::random_tree(4 + GetParam() % 7, rng)));
+  const Model& m = w.model(mb);
+  for (int i = 0; i < m.num_bodies(); ++i) w.add_body_inertia({mb, i}, random_spd(rng), scn::test::random_vec(rng));
+  Data& d = const_cast<Data&>(w.data(mb));
+  VectorXd q, v;
+  scn::test::random_state(m, rng, q, v);
+  const VectorXd tau = VectorXd::Random(m.nv()), qdd_p = VectorXd::Random(m.nv());
+  std::vector<char> pres(static_cast<std::size_t>(m.num_bodies()));
+  for (std::size_t i = 0; i < pres.size(); ++i) pres[i] = (i % 2 == 0) ? 1 : 0;
+  for (auto& f : d.fext) f.setZero();
+  hybrid_dynamics(m, d, q, v, tau, qdd_p, pres.data());
+  const VectorXd qdd = d.qdd, total = d.tau;
+  aba(m, d, q, v, total);
+  EXPECT_LT((d.qdd - qdd).lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + qdd.lpNorm<Eigen::Infinity>()));
+  rnea(m, d, q, v, VectorXd::Zero(m.nv()));
+  const VectorXd C = d.tau;
+  crba(m, d, q);
+  const VectorXd r = d.M * qdd + C - total;
+  EXPECT_LT(r.lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + total.lpNorm<Eigen::Infinity>()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, AddedInertiaTree, ::testing::Range(1, 9));

@@ -14,7 +14,7 @@ set(broken_libs scn_test_no_entry scn_test_wrong_abi scn_test_duplicate scn_test
 
 scn_add_test(scn_plugin_tests
   SOURCES test_registry.cpp test_physics.cpp test_manifests.cpp
-  DEPS scn_plugin scn_actors_static scn_forces_static scn_solve scn_mbd scn_dsl GTest::gmock ${CMAKE_DL_LIBS})
+  DEPS scn_test_scratch scn_plugin scn_actors_static scn_forces_static scn_solve scn_mbd scn_dsl GTest::gmock ${CMAKE_DL_LIBS})
 target_compile_options(scn_plugin_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)
 target_compile_definitions(scn_plugin_tests PRIVATE
   SCN_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugins"
@@ -25,6 +25,16 @@ if(TARGET scn)
   add_dependencies(scn_plugin_tests scn)
 endif()
 add_dependencies(scn_plugin_tests scn_actors scn_forces ${broken_libs})
+
+# Motion drives and winch ramps, on the static builds of the shipped actor kinds.
+scn_add_test(scn_drive_tests
+  SOURCES test_drives.cpp
+  DEPS scn_plugin scn_actors_static scn_forces_static scn_solve scn_mbd)
+target_compile_options(scn_drive_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)
+target_compile_definitions(scn_drive_tests PRIVATE
+  SCN_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugins"
+  SCN_TEST_BROKEN_DIR="${broken_dir}"
+  SCN_TEST_SUFFIX="${CMAKE_SHARED_MODULE_SUFFIX}")
 
 # The out-of-tree example against an installed scn, from a clean folder.
 if(TARGET scn)

@@ -11,62 +11,23 @@
 #include <random>
 #include <sstream>
 
-#include "scn/dsl/frontend.hpp"
 #include "scn/dsl/plan.hpp"
-#include "scn/dsl/manifests.hpp"
-#include "scn/plugin/export.hpp"
 #include "scn/plugin/observables.hpp"
-#include "scn/plugin/registry.hpp"
-#include "scn/runtime/compile.hpp"
-#include "scn/runtime/simulation.hpp"
-
-SCN_PLUGIN_DECLARE_STATIC(scn_actors);
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
+#include "scn_test/shipped.hpp"
 
 using namespace scn;
+using test::Shipped;
+using test::source_dir;
 namespace fs = std::filesystem;
 
 namespace {
 
 constexpr double kG = 9.80665;
 
-struct Shipped {
-  plugin::Registry registry;
-  dsl::ManifestRegistry manifests;
-  Shipped() {
-    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
-    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-    for (const auto& a : registry.actors()) manifests.add_actor(*a.manifest);
-    for (const auto& f : registry.forces()) manifests.add_force(*f.manifest);
-  }
-  runtime::Factories factories() const {
-    runtime::Factories f;
-    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
-      return registry.create_actor(k, w, t, s);
-    };
-    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
-                     const plugin::Settings& s, const plugin::Environment& e) {
-      return registry.create_force(k, w, n, t, s, e);
-    };
-    return f;
-  }
-};
-
-std::string source_dir() {
-  const char* d = std::getenv("SCN_SOURCE_DIR");
-  return d ? d : ".";
-}
-
 /// Loads scenario text (written to a file of its own, as a user would) and checks it lints.
 dsl::LoadResult load_text(const Shipped& s, const std::string& name, const std::string& text, std::string* errors = nullptr) {
-  const fs::path file = fs::temp_directory_path() / ("scn_runspec_" + name + ".scn");
-  std::ofstream(file) << text;
-  dsl::LoadOptions lo;
-  lo.stdlib_dir = source_dir() + "/stdlib";
-  lo.manifests = &s.manifests;
-  dsl::LoadResult r = dsl::load_file(file.string(), lo);
-  std::string all;
-  for (const auto& d : r.diagnostics.all()) all += dsl::format_text(r.sources, d);
+  dsl::LoadResult r = s.text(test::scratch("runspec_src_" + name), name, text);
+  const std::string all = test::diagnostics(r);
   if (errors != nullptr) *errors = all;
   else EXPECT_EQ(r.diagnostics.error_count(), 0u) << all;
   return r;
@@ -80,12 +41,12 @@ struct RunOut {
 RunOut run_text(const std::string& name, const std::string& text, double record = 0.1, double until = devs::kInfinity) {
   Shipped s;
   const dsl::LoadResult r = load_text(s, name, text);
-  runtime::Simulation sim(runtime::compile(r.doc, &r.sources, s.manifests), s.factories());
+  runtime::Simulation sim = s.simulation(r);
   runtime::RunOptions o;
   o.record_interval = record;
   o.until = until;
   RunOut out;
-  out.out = fs::temp_directory_path() / ("scn_runspec_" + name);
+  out.out = test::scratch("runspec_" + name);
   o.output_dir = out.out.string();
   out.result = sim.run(o);
   EXPECT_TRUE(out.result.ok) << out.result.error;
@@ -257,7 +218,7 @@ TEST(RunSpec, ResultsNameObservablesAndLogTransitions) {
 }
 
 TEST(RunSpec, StaleResultsOfAnEarlierRunAreRemoved) {
-  const fs::path dir = fs::temp_directory_path() / "scn_runspec_stale";
+  const fs::path dir = test::scratch("runspec_stale");
   fs::create_directories(dir);
   std::ofstream(dir / "timeseries.h5") << "old";
   const RunOut r = run_text("stale", kArm);
@@ -289,13 +250,13 @@ gravity = [0, 0, -9.80665] m/s^2
 integrator rk4 { step = 1 ms }
 body Base { fixed = true  point top = [0, 0, 10] m }
 body Arm { mass = 100 kg  shape = box(2 m, 0.1 m, 0.1 m)  com = [1, 0, 0] m }
-joint J { kind = revolute  parent = Base  child = Arm  axis = [0, -1, 0]  origin = [0, 0, 20] m }
+joint J { kind = revolute  parent = Base  child = Arm  axis = [0, -1, 0]  origin = [0, 0, 20] m  max_torque = 2 kN.m }
 body Spin { mass = 10 kg  shape = box(1 m, 0.1 m, 0.1 m)  com = [0.5, 0, 0] m }
 joint K { kind = revolute  parent = Base  child = Spin  axis = [0, 0, 1]  origin = [5, 0, 20] m  damping = 100 N.m.s/rad }
 body Lift { mass = 500 kg  shape = box(1 m, 1 m, 1 m) }
 joint P { kind = prismatic  parent = Base  child = Lift  axis = [0, 0, 1]  origin = [-5, 0, 20] m }
 body Block { mass = 2000 kg  shape = box(2 m, 2 m, 1 m)  point hook = [0, 0, 0.5] m }
-wire W { from = Base.top  to = Block.hook  length = 5 m  EA = 100 MN  parts = 2 }
+wire W { from = Base.top  to = Block.hook  length = 5 m  EA = 100 MN  parts = 2  max_line_pull = 20 kN }
 force gravity G { }
 init { Block.position = [0, 0, 4.49950967] m }
 action HoldJ { start at 0 s  do joint J rate = 0 deg/s, ki = 0  until elapsed 0.5 s }
@@ -322,6 +283,7 @@ TEST(RunSpec, EveryIntrinsicObservableReadsThePhysicalValue) {
       {"J.position", 0.0, "deg", 0.01, ""},
       {"J.rate", 0.0, "deg/s", 0.01, "rad/s"},
       {"J.torque", 100 * g * 1.0, "N.m", 1.0, "N.m"},       // m g d of the arm held horizontal
+      {"J.torque_utilisation", 100 * g / 2000, "", 1e-3, ""},  // of max_torque = 2 kN.m
       {"K.rate", 3.0, "deg/s", 0.03, "rad/s"},              // the commanded rate
       {"K.torque", 100 * spin, "N.m", 0.1, "N.m"},          // damping × rate at steady speed
       {"P.position", 0.0, "m", 1e-3, "m"},
@@ -333,6 +295,9 @@ TEST(RunSpec, EveryIntrinsicObservableReadsThePhysicalValue) {
       {"W.tension", W, "N", 20.0, "N"},
       {"W.tension_per_part", W / 2, "N", 10.0, ""},
       {"W.rate", 0.0, "m/s", 1e-12, ""},
+      {"W.line_speed", 0.0, "m/s", 1e-12, ""},
+      {"W.line_pull", W / 2, "N", 10.0, ""},                  // 2 parts, ideal sheaves
+      {"W.line_pull_utilisation", W / 2 / 20e3, "", 1e-3, ""},  // of max_line_pull = 20 kN
       {"W.slack", 0.0, "", 1e-9, "1"},
       {"Block.x", 0.0, "m", 1e-6, "m"},
       {"Block.y", 0.0, "m", 1e-6, "m"},
