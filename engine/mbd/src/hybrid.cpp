@@ -21,8 +21,8 @@ void hybrid_dynamics_after_kinematics(const Model& m, Data& d, ConstVecRef tau, 
                                       const char* prescribed) {
   const int n = m.num_bodies();
   for (int i = 0; i < n; ++i) {
-    d.IA[i] = m.inertia(i);
-    const Vec6 h = m.inertia(i) * d.v[i];
+    d.IA[i] = d.I[i];  // the body's inertia plus any added inertia
+    const Vec6 h = d.I[i] * d.v[i];
     d.pA[i] = cross_force(d.v[i], h) - d.fext[i];
   }
   Mat6 carry_I = Mat6::Zero();
