@@ -66,12 +66,6 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
 
   dsl::LoadResult loaded;
   if (const int code = load_checked(o.file, o.overrides, *plugins, "run", err, loaded)) return code;
-  try {
-    if (!o.output_dir.empty()) io::prepare_results_folder(o.output_dir);
-  } catch (const io::WriteError& e) {
-    err << "scn: error: " << e.what() << "; nothing was run (choose another folder with -o)\n";
-    return 2;
-  }
   if (!o.output_dir.empty()) {
     // A stream left as .partial with no summary: the earlier run was killed before it finished.
     namespace fs = std::filesystem;
@@ -82,6 +76,13 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
       err << "scn: note: '" << o.output_dir
           << "' holds the partial results of an earlier run that did not finish (killed or crashed); "
              "this run replaces them\n";
+  }
+
+  try {
+    if (!o.output_dir.empty()) io::prepare_results_folder(o.output_dir);
+  } catch (const io::WriteError& e) {
+    err << "scn: error: " << e.what() << "; nothing was run (choose another folder with -o)\n";
+    return 2;
   }
 
   const runtime::Factories f = factories_of(plugins->registry);

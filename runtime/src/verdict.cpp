@@ -1,6 +1,8 @@
 // The lift-plan verdict: streaming checks and built-in warnings over the accepted steps.
 #include "verdict.hpp"
 
+#include "verdict_state.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,9 +17,9 @@ namespace scn::runtime {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using verdict_detail::kG0;
+using verdict_detail::kInf;
 constexpr double kDeg = 180.0 / M_PI;
-constexpr double kG0 = 9.80665;
 
 /// A setting's number, else its declared default, else `fallback`.
 double number(const SettingsSpec& s, const std::vector<plugin::SettingSpec>& table, const std::string& name,
@@ -35,193 +37,8 @@ std::string text(double x, int precision = 4) {
   return os.str();
 }
 
-/// A body's shape in the world at the current state.
-struct Solid {
-  mbd::BodyRef body;
-  mbd::Vec3 centre_in_body = mbd::Vec3::Zero();  ///< the shape's centre (the COM) in the body's frame
-  mbd::Shape shape;
-};
-
-/// Half the extent of the shape's projection on the unit axis n (support function).
-double half_extent(const mbd::Shape& s, const mbd::Mat3& R, const mbd::Vec3& n) {
-  switch (s.kind) {
-    case mbd::Shape::Kind::box:
-      return 0.5 * (s.size.x() * std::abs(R.col(0).dot(n)) + s.size.y() * std::abs(R.col(1).dot(n)) +
-                    s.size.z() * std::abs(R.col(2).dot(n)));
-    case mbd::Shape::Kind::cylinder: {  // radius size.x, length size.y along the body's z
-      const double c = std::abs(R.col(2).dot(n));
-      return 0.5 * s.size.y() * c + s.size.x() * std::sqrt(std::max(0.0, 1.0 - c * c));
-    }
-    case mbd::Shape::Kind::sphere: return s.size.x();
-    case mbd::Shape::Kind::none: break;
-  }
-  return 0.0;
-}
-
-/// A lower bound of the distance between two shapes (negative: they overlap): the largest gap
-/// between their projections on the candidate separating axes — both shapes' axes, their
-/// nine cross products and the centre line. Exact for face-to-face and edge-to-edge
-/// approaches of boxes; never larger than the true distance (a projection does not lengthen).
-double distance_lower_bound(const mbd::World& w, const Solid& a, const Solid& b) {
-  const mbd::Mat3 Ra = w.body_rotation(a.body), Rb = w.body_rotation(b.body);
-  const mbd::Vec3 ca = w.point_position(a.body, a.centre_in_body), cb = w.point_position(b.body, b.centre_in_body);
-  const mbd::Vec3 d = cb - ca;
-  double best = -kInf;
-  auto axis = [&](mbd::Vec3 n) {
-    const double len = n.norm();
-    if (len < 1e-9) return;
-    n /= len;
-    best = std::max(best, std::abs(d.dot(n)) - half_extent(a.shape, Ra, n) - half_extent(b.shape, Rb, n));
-  };
-  for (int i = 0; i < 3; ++i) {
-    axis(Ra.col(i));
-    axis(Rb.col(i));
-    for (int j = 0; j < 3; ++j) axis(Ra.col(i).cross(Rb.col(j)));
-  }
-  axis(d);
-  if (best == -kInf) best = -(half_extent(a.shape, Ra, mbd::Vec3::UnitZ()) + half_extent(b.shape, Rb, mbd::Vec3::UnitZ()));
-  return best;
-}
-
-struct Extreme {  // the worst value so far and when
-  double value, time = 0;
-  bool seen = false;
-  void max(double v, double t) {
-    if (!seen || v > value) value = v, time = t, seen = true;
-  }
-  void min(double v, double t) {
-    if (!seen || v < value) value = v, time = t, seen = true;
-  }
-};
-
 }  // namespace
 
-struct VerdictObserver::State {
-  const RunSpec& spec;
-  const Plant& plant;
-  double g = kG0;
-
-  struct Hoist {
-    std::string name;
-    bool body = false;
-    double swl = kInf, share = kNaN(), shl = 0;
-    std::vector<const mbd::Wire*> wires;  // a wire: itself; a hook: the wires ending on it
-    Extreme load, share_of;
-    double now = 0;
-  };
-  static double kNaN() { return std::nan(""); }
-  std::vector<Hoist> hoists;
-
-  struct Sling {
-    std::string name;
-    const mbd::Wire* wire = nullptr;
-    double mbl = kInf, safety = 1;
-    Extreme load, hanging_min;
-    double static_tension = -1;  // at the first instant the load hangs
-    double over_mbl = -1;        // first time above the MBL
-  };
-  std::vector<Sling> slings;
-
-  struct WireWatch {
-    std::string name;
-    const mbd::Wire* wire;
-    bool slack = false;
-    int episodes = 0;
-    double first = -1;
-  };
-  std::vector<WireWatch> wires;
-
-  struct BodyWatch {
-    std::string name;
-    mbd::BodyRef body;
-    double speed = 0;
-    double jump_time = -1, jump_dv = 0, jump_dt = 0;
-  };
-  std::vector<BodyWatch> bodies;
-
-  struct Gap {
-    std::string a, b;
-    Solid sa, sb;
-    double min = 0;
-    Extreme distance;
-  };
-  std::vector<Gap> gaps;
-
-  struct Drive {  // a joint drive (max_torque / max_force) or a winch (max_line_pull)
-    std::string name, unit;
-    int mb = -1, joint = -1;
-    const mbd::Wire* winch = nullptr;
-    double capacity = kInf;
-    Extreme effort;
-  };
-  std::vector<Drive> drives;
-
-  bool has_load = false;
-  std::string load_name;
-  mbd::BodyRef load;
-  double load_mass = 0, weight = 0, daf = 1;
-  bool daf_given = false, daf_below_table = false;
-  double tilt_limit = 0, slack_fraction = 0.1, share_tolerance = 0.05;
-  Extreme tilt;
-  std::vector<const mbd::ForceElement*> contacts;  // contact modules on the load
-
-  std::vector<VerdictWarning> guards;
-  double last_t = -1;
-  bool first = true;
-
-  // One observed instant, committed when the next one is not earlier (the plant may be
-  // integrated a step beyond the run's end: such a step is dropped).
-  struct Snapshot {
-    double t = -1;
-    bool valid = false, hanging = true;
-    double tilt = 0;
-    std::vector<double> hooks, slings, gaps, speeds, efforts;
-    std::vector<char> slack;
-  };
-  Snapshot pending, next;
-  void sample(double t, Snapshot& out) const;
-  void commit(const Snapshot& x);
-
-  State(const RunSpec& s, const Plant& p) : spec(s), plant(p) {}
-
-  const mbd::Wire* wire(const std::string& name, const Origin& origin) const {
-    for (const auto& [n, w] : plant.wires)
-      if (n == name) return w;
-    throw CompileError(origin + "unknown wire '" + name + "'");
-  }
-  mbd::BodyRef body(const std::string& name, const Origin& origin) const {
-    const auto it = plant.entities.find(name);
-    if (it == plant.entities.end() || it->second.kind != plugin::TargetKind::body)
-      throw CompileError(origin + "unknown body '" + name + "'");
-    return it->second.body;
-  }
-  Solid solid(const std::string& name, const Origin& origin) const {
-    Solid s;
-    s.body = body(name, origin);
-    for (const mbd::MultibodySpec& mb : spec.multibodies)
-      for (const mbd::BodySpec& b : mb.bodies)
-        if (b.name == name) s.centre_in_body = b.com, s.shape = b.shape;
-    for (const FixedBodySpec& f : spec.fixed_bodies)
-      if (f.name == name) s.shape = f.shape;
-    return s;
-  }
-  double mass(const std::string& name) const {
-    for (const mbd::MultibodySpec& mb : spec.multibodies)
-      for (const mbd::BodySpec& b : mb.bodies)
-        if (b.name == name) return b.mass;
-    return 0.0;
-  }
-  bool hanging() const {
-    for (const mbd::ForceElement* e : contacts)
-      if (const auto f = plugin::observable(*e, "contact_force"); f && *f > 0) return false;
-    return true;
-  }
-  static double hook(const Hoist& h) {
-    double sum = 0;
-    for (const mbd::Wire* w : h.wires) sum += w->total_tension();
-    return sum;
-  }
-};
 
 VerdictObserver::VerdictObserver(const RunSpec& spec, const Plant& plant) : s_(std::make_unique<State>(spec, plant)) {
   State& s = *s_;
@@ -455,27 +272,6 @@ Verdict VerdictObserver::finish(double end_time) {
   const bool warn = std::any_of(v.checks.begin(), v.checks.end(), [](const VerdictCheck& c) { return c.status == "WARN"; });
   v.status = fail ? "FAIL" : warn ? "WARN" : "PASS";
   return v;
-}
-
-std::string verdict_json(const Verdict& v) {
-  using J = nlohmann::ordered_json;
-  J j;
-  j["status"] = v.status;
-  j["checks"] = J::array();
-  auto num = [](double x) { return std::isfinite(x) ? J(x) : J(nullptr); };
-  for (const VerdictCheck& c : v.checks)
-    j["checks"].push_back({{"name", c.name},
-                           {"subject", c.subject},
-                           {"value", num(c.value)},
-                           {"limit", num(c.limit)},
-                           {"unit", c.unit},
-                           {"margin", num(c.margin)},
-                           {"time_of_worst", c.time_of_worst},
-                           {"status", c.status}});
-  j["warnings"] = J::array();
-  for (const VerdictWarning& w : v.warnings)
-    j["warnings"].push_back({{"kind", w.kind}, {"subject", w.subject}, {"time", w.time}, {"message", w.message}});
-  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace scn::runtime
