@@ -19,10 +19,8 @@
 #include "scn/plugin/registry.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
-#include "scn_test/scratch.hpp"
+#include "scn_test/shipped.hpp"
 
-SCN_PLUGIN_DECLARE_STATIC(scn_actors);
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
 
 using namespace scn;
 namespace fs = std::filesystem;
@@ -32,41 +30,12 @@ namespace {
 constexpr double kG = 9.80665;
 constexpr double kPi = 3.14159265358979323846;
 
-std::string source_dir() {
-  const char* d = std::getenv("SCN_SOURCE_DIR");
-  return d ? d : ".";
-}
-
-struct Shipped {
-  plugin::Registry registry;
-  dsl::ManifestRegistry manifests;
-  Shipped() {
-    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
-    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-    for (const auto& a : registry.actors()) manifests.add_actor(*a.manifest);
-    for (const auto& f : registry.forces()) manifests.add_force(*f.manifest);
-  }
-  runtime::Factories factories() const {
-    runtime::Factories f;
-    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
-      return registry.create_actor(k, w, t, s);
-    };
-    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
-                     const plugin::Settings& s, const plugin::Environment& e) { return registry.create_force(k, w, n, t, s, e); };
-    return f;
-  }
+// The shipped plug-ins, loading scenario text or an example with the source tree's stdlib.
+struct Shipped : test::Shipped {
   dsl::LoadResult load_text(const std::string& name, const std::string& text) const {
-    dsl::LoadOptions lo;
-    lo.stdlib_dir = source_dir() + "/stdlib";
-    lo.manifests = &manifests;
-    return dsl::load_text(name, text, lo);
+    return dsl::load_text(name, text, options());
   }
-  dsl::LoadResult load_example(const std::string& name) const {
-    dsl::LoadOptions lo;
-    lo.stdlib_dir = source_dir() + "/stdlib";
-    lo.manifests = &manifests;
-    return dsl::load_file(source_dir() + "/examples/" + name, lo);
-  }
+  dsl::LoadResult load_example(const std::string& name) const { return example(name); }
 };
 
 std::map<std::string, double> static_tensions(const runtime::Simulation& sim) {

@@ -16,4 +16,4 @@ scn_add_test(test_marine_example SOURCES test_marine_example.cpp
 target_include_directories(test_marine_example PRIVATE ${PROJECT_SOURCE_DIR}/plugins/marine)
 # The support module through the language: statics, lift-off, the step check.
 scn_add_test(test_runtime_supports SOURCES test_supports.cpp
-  DEPS scn_test_scratch scn::scn_runtime scn_plugin scn_actors_static scn_forces_static nlohmann_json::nlohmann_json)
+  DEPS scn_test_shipped nlohmann_json::nlohmann_json)

@@ -17,10 +17,8 @@
 #include "scn/plugin/registry.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
-#include "scn_test/scratch.hpp"
+#include "scn_test/shipped.hpp"
 
-SCN_PLUGIN_DECLARE_STATIC(scn_actors);
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
 
 using namespace scn;
 namespace fs = std::filesystem;
@@ -29,33 +27,12 @@ namespace {
 
 constexpr double kG = 9.80665;
 
-struct Shipped {
-  plugin::Registry registry;
-  dsl::ManifestRegistry manifests;
-  Shipped() {
-    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
-    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-    for (const auto& a : registry.actors()) manifests.add_actor(*a.manifest);
-    for (const auto& f : registry.forces()) manifests.add_force(*f.manifest);
-  }
-  runtime::Factories factories() const {
-    runtime::Factories f;
-    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
-      return registry.create_actor(k, w, t, s);
-    };
-    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
-                     const plugin::Settings& s, const plugin::Environment& e) { return registry.create_force(k, w, n, t, s, e); };
-    return f;
-  }
+// The shipped plug-ins; scenario text checked to have `errors` errors.
+struct Shipped : test::Shipped {
   dsl::LoadResult load(const std::string& name, const std::string& text, std::size_t errors = 0) const {
-    dsl::LoadOptions lo;
-    lo.manifests = &manifests;
-    dsl::LoadResult r = dsl::load_text(name, text, lo);
+    dsl::LoadResult r = dsl::load_text(name, text, options());
     EXPECT_EQ(r.diagnostics.error_count(), errors) << name << (r.diagnostics.all().empty() ? "" : ": " + r.diagnostics.all()[0].message);
     return r;
-  }
-  runtime::Simulation simulation(const dsl::LoadResult& r) const {
-    return runtime::Simulation(runtime::compile(r.doc, &r.sources, manifests), factories());
   }
 };
 
