@@ -18,7 +18,7 @@ target_include_directories(scn_marine_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugin
 target_compile_definitions(scn_marine_tests PRIVATE SCN_SPHERE_H5="${SCN_SPHERE_H5}")
 # The hydrodynamic module through the language and the runtime (the sphere's heave decay).
 scn_add_test(scn_marine_scenario_tests SOURCES test_hydro_scenario.cpp
-  DEPS scn::scn_runtime scn_plugin scn_actors_static scn_forces_static scn_marine_static)
+  DEPS scn_test_shipped)
 target_include_directories(scn_marine_scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/marine)
 target_compile_definitions(scn_marine_scenario_tests PRIVATE SCN_SPHERE_H5="${SCN_SPHERE_H5}")
 target_compile_options(scn_marine_scenario_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)

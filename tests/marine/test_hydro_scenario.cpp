@@ -21,39 +21,14 @@
 #include "scn/plugin/registry.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
-
-SCN_PLUGIN_DECLARE_STATIC(scn_actors);
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
-SCN_PLUGIN_DECLARE_STATIC(scn_marine);
+#include "scn_test/shipped.hpp"
 
 using namespace scn;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Shipped {
-  plugin::Registry registry;
-  Shipped() {
-    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
-    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-    registry.add_static("scn_marine", SCN_PLUGIN_STATIC_ENTRY(scn_marine));
-  }
-  dsl::ManifestRegistry manifests() const {
-    dsl::ManifestRegistry m;
-    for (const auto& a : registry.actors()) m.add_actor(*a.manifest);
-    for (const auto& f : registry.forces()) m.add_force(*f.manifest);
-    return m;
-  }
-  runtime::Factories factories() const {
-    runtime::Factories f;
-    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
-      return registry.create_actor(k, w, t, s);
-    };
-    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
-                     const plugin::Settings& s, const plugin::Environment& e) { return registry.create_force(k, w, n, t, s, e); };
-    return f;
-  }
-};
+using test::Shipped;
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -82,7 +57,7 @@ void column(const fs::path& csv, const std::string& name, std::vector<double>& t
   }
 }
 
-std::string scenario(const std::string& radiation) {
+std::string sphere_scenario(const std::string& radiation) {
   return "import std.units\n"
          "gravity = [0, 0, -9.80665] m/s^2\n"
          "integrator rk4 { step = 10 ms }\n"
@@ -118,12 +93,8 @@ Loaded load(const Shipped& shipped, const std::string& radiation) {
   l.dir = fs::temp_directory_path() / ("scn_hydro_scenario_" + radiation + "_" + std::to_string(::getpid()));
   fs::create_directories(l.dir);
   const fs::path file = l.dir / "sphere.scn";
-  std::ofstream(file) << scenario(radiation);
-  static const dsl::ManifestRegistry manifests = shipped.manifests();
-  dsl::LoadOptions lo;
-  const char* src = std::getenv("SCN_SOURCE_DIR");
-  lo.stdlib_dir = std::string(src ? src : ".") + "/stdlib";
-  lo.manifests = &manifests;
+  std::ofstream(file) << sphere_scenario(radiation);
+  dsl::LoadOptions lo = shipped.options();
   l.loaded = dsl::load_file(file.string(), lo);
   return l;
 }
@@ -145,7 +116,7 @@ TEST_P(HydroScenario, HeavePeriodAndReplay) {
   Shipped shipped;
   Loaded l = load(shipped, GetParam());
   ASSERT_EQ(l.loaded.diagnostics.error_count(), 0u);
-  runtime::Simulation sim(runtime::compile(l.loaded.doc, &l.loaded.sources, shipped.manifests()), shipped.factories());
+  runtime::Simulation sim = shipped.simulation(l.loaded);
   if (std::string(GetParam()) == "state_space") {
     EXPECT_GT(sim.world().nz(), 0) << "the realisation's states are in x";
   }

@@ -12,7 +12,7 @@ scn_add_test(test_runtime_statics SOURCES test_statics.cpp
   DEPS scn_test_shipped nlohmann_json::nlohmann_json)
 # examples/moored_barge_wind.scn with the marine plug-in: wind force and offset by hand.
 scn_add_test(test_marine_example SOURCES test_marine_example.cpp
-  DEPS scn_test_scratch scn::scn_runtime scn_plugin scn_actors_static scn_forces_static scn_marine_static)
+  DEPS scn_test_shipped)
 target_include_directories(test_marine_example PRIVATE ${PROJECT_SOURCE_DIR}/plugins/marine)
 # The support module through the language: statics, lift-off, the step check.
 scn_add_test(test_runtime_supports SOURCES test_supports.cpp

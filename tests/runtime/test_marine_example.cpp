@@ -19,45 +19,14 @@
 #include "scn/plugin/registry.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
-#include "scn_test/scratch.hpp"
+#include "scn_test/shipped.hpp"
 
-SCN_PLUGIN_DECLARE_STATIC(scn_actors);
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
-SCN_PLUGIN_DECLARE_STATIC(scn_marine);
 
 using namespace scn;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Shipped {
-  plugin::Registry registry;
-  Shipped() {
-    registry.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
-    registry.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-    registry.add_static("scn_marine", SCN_PLUGIN_STATIC_ENTRY(scn_marine));
-  }
-  dsl::ManifestRegistry manifests() const {
-    dsl::ManifestRegistry m;
-    for (const auto& a : registry.actors()) m.add_actor(*a.manifest);
-    for (const auto& f : registry.forces()) m.add_force(*f.manifest);
-    return m;
-  }
-  runtime::Factories factories() const {
-    runtime::Factories f;
-    f.actor = [this](const std::string& k, mbd::World& w, const plugin::Target& t, const plugin::Settings& s) {
-      return registry.create_actor(k, w, t, s);
-    };
-    f.force = [this](const std::string& k, const mbd::World& w, const std::string& n, const plugin::Target& t,
-                     const plugin::Settings& s, const plugin::Environment& e) { return registry.create_force(k, w, n, t, s, e); };
-    return f;
-  }
-};
-
-std::string source_dir() {
-  const char* d = std::getenv("SCN_SOURCE_DIR");
-  return d ? d : ".";
-}
 
 // The last row of timeseries.csv by column name.
 std::map<std::string, double> last_row(const fs::path& file) {
@@ -80,14 +49,10 @@ double npd_speed(double U0, double z, double t) {
 }
 
 TEST(MooredBargeExample, OffsetIsWindForceOverMooringStiffness) {
-  Shipped shipped;
-  const dsl::ManifestRegistry manifests = shipped.manifests();
-  dsl::LoadOptions lo;
-  lo.stdlib_dir = source_dir() + "/stdlib";
-  lo.manifests = &manifests;
-  dsl::LoadResult loaded = dsl::load_file(source_dir() + "/examples/moored_barge_wind.scn", lo);
-  ASSERT_EQ(loaded.diagnostics.error_count(), 0u);
-  runtime::Simulation sim(runtime::compile(loaded.doc, &loaded.sources, manifests), shipped.factories());
+  const test::Shipped shipped;
+  const dsl::LoadResult loaded = shipped.example("moored_barge_wind.scn");
+  ASSERT_EQ(loaded.diagnostics.error_count(), 0u) << test::diagnostics(loaded);
+  runtime::Simulation sim = shipped.simulation(loaded);
   runtime::RunOptions o;
   o.record_interval = 10.0;
   const fs::path out = scn::test::scratch("example_moored_barge_wind");
