@@ -516,8 +516,10 @@ class HydrodynamicModule final : public ForceModuleKind {
     p.memory = number_or_default(m_.settings, s, "memory");
     p.memory_step = number_or_default(m_.settings, s, "memory_step");
     if (p.memory_step > p.memory / 2) throw SettingError(who + ": memory_step must be at most half of memory");
-    p.linear << vec("linear_damping"), vec("angular_damping");
-    p.quadratic << vec("quadratic_damping"), vec("angular_quadratic_damping");
+    p.linear.head<3>() = vec("linear_damping");
+    p.linear.tail<3>() = vec("angular_damping");
+    p.quadratic.head<3>() = vec("quadratic_damping");
+    p.quadratic.tail<3>() = vec("angular_quadratic_damping");
     Environment e = env;
     if (sym("excitation", "on") == "off") e.sea.waves.reset();
     (void)w;
