@@ -8,6 +8,10 @@ function(scn_warnings target)
   # GCC 12 reports -Wrestrict for `"x" + std::to_string(n)` at -O3 (GCC bug 105329, a false
   # positive inside libstdc++); the warning stays on for other compilers.
   target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+  # GCC 12 at -O3 -march=native on an AVX2 machine reports -Warray-bounds for Eigen's packet
+  # loads of a Vec3 into a dynamic block (`v6 << a, b`, `m.block(..) = v3`): the packet path
+  # is guarded by a size check the warning does not see. Off for GCC only.
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
   if(SCN_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
