@@ -1,15 +1,6 @@
 # The marine plug-in (mooring, wind, hydrostatic, hydrodynamic, BEM readers) and the engine
 # wind field against public formulas. The floating sphere of radius 5 m (BEMIO HDF5) lives
-# outside the tree.
-set(SCN_SPHERE_H5 "" CACHE FILEPATH "BEMIO file of the floating sphere (sphere.h5)")
-if(NOT SCN_SPHERE_H5)
-  foreach(candidate ${PROJECT_SOURCE_DIR}/../shared/data/sphere.h5 ${PROJECT_SOURCE_DIR}/../../shared/data/sphere.h5)
-    if(EXISTS ${candidate})
-      get_filename_component(SCN_SPHERE_H5 ${candidate} ABSOLUTE)
-      break()
-    endif()
-  endforeach()
-endif()
+# outside the tree (SCN_SPHERE_H5, tests/CMakeLists.txt).
 scn_add_test(scn_marine_tests
   SOURCES test_mooring.cpp test_lumped_line.cpp test_wind.cpp test_hydrostatic.cpp test_bem.cpp test_hydrodynamic.cpp
   DEPS scn_test_scratch scn_plugin scn_marine_static scn_forces_static scn_env scn_solve scn_mbd)

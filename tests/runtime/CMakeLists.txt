@@ -17,3 +17,6 @@ target_include_directories(test_marine_example PRIVATE ${PROJECT_SOURCE_DIR}/plu
 # The support module through the language: statics, lift-off, the step check.
 scn_add_test(test_runtime_supports SOURCES test_supports.cpp
   DEPS scn_test_shipped nlohmann_json::nlohmann_json)
+# Every force module's observables through lint and run, against hand computations.
+scn_add_test(test_module_observables SOURCES test_module_observables.cpp DEPS scn_test_shipped)
+target_compile_definitions(test_module_observables PRIVATE SCN_SPHERE_H5="${SCN_SPHERE_H5}")
