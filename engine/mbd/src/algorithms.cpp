@@ -1,4 +1,5 @@
 #include <scn/mbd/algorithms.hpp>
+#include <scn/mbd/hybrid.hpp>
 
 #include <cmath>
 
@@ -120,10 +121,15 @@ void forward_kinematics(const Model& m, Data& d, ConstVecRef q, ConstVecRef v) {
   }
 }
 
-void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
+namespace {
+
+// The articulated-body sweep of ABA (kHybrid = false) and of hybrid dynamics (kHybrid = true,
+// hybrid.hpp): one code for both; the prescribed-joint branches exist only in the hybrid one.
+template <bool kHybrid>
+void articulated_sweep(const Model& m, Data& d, ConstVecRef tau, ConstVecRef qdd_prescribed, const char* prescribed) {
   const int n = m.num_bodies();
   for (int i = 0; i < n; ++i) {
-    d.IA[i] = d.I[i];
+    d.IA[i] = d.I[i];  // the body's inertia plus any added inertia
     const Vec6 h = d.I[i] * d.v[i];
     d.pA[i] = cross_force(d.v[i], h) - d.fext[i];
   }
@@ -147,8 +153,19 @@ void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
       carry = false;
     }
     const bool pass_up = lam >= 0;
-    // After this block IA, pA hold Ia = IA − U D⁻¹ Uᵀ and pa = pA + Ia c + U D⁻¹ u.
-    if (ns == 1) {
+    // After this block IA, pA hold Ia = IA − U D⁻¹ Uᵀ and pa = pA + Ia c + U D⁻¹ u; a
+    // prescribed joint keeps Ia = IA and pa = pA + IA (c + S q̈). U = I^A S and u = τ − Sᵀ p^A
+    // are kept for the outward sweep on both kinds of joint.
+    if (kHybrid && prescribed[i]) {
+      for (int a = 0; a < ns; ++a) {
+        d.U[i].col(a) = IA.col(cols[a]);
+        d.u[i](a) = tau(iv + a) - pA(cols[a]);
+      }
+      if (pass_up) {
+        pA.noalias() += IA * d.c[i];
+        for (int a = 0; a < ns; ++a) pA += d.U[i].col(a) * qdd_prescribed(iv + a);
+      }
+    } else if (ns == 1) {
       const int k = cols[0];
       const Vec6 U = IA.col(k);
       const double Dinv = 1.0 / U(k);
@@ -205,9 +222,17 @@ void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
     const int* cols = Model::subspace_columns(t, ns);
     Vec6 ap = d.c[i];
     if (lam >= 0) ap += d.X[i].apply_motion(lam == i - 1 ? a_prev : d.a[lam]);
-    if (ns == 1) {
+    if (kHybrid && prescribed[i]) {
+      for (int a = 0; a < ns; ++a) {
+        d.qdd(iv + a) = qdd_prescribed(iv + a);
+        ap(cols[a]) += qdd_prescribed(iv + a);
+      }
+      // τ = Sᵀ(I^A a + p^A) = Uᵀ a − u + τ_known.
+      for (int a = 0; a < ns; ++a) d.tau(iv + a) = d.U[i].col(a).dot(ap) - d.u[i](a) + tau(iv + a);
+    } else if (ns == 1) {
       const double qdd = d.Dinv[i](0, 0) * (d.u[i](0) - d.U[i].col(0).dot(ap));
       d.qdd(iv) = qdd;
+      if (kHybrid) d.tau(iv) = tau(iv);
       ap(cols[0]) += qdd;
     } else if (ns > 1) {
       Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> rhs = d.u[i].head(ns);
@@ -216,12 +241,30 @@ void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
       qdd.noalias() = d.Dinv[i].topLeftCorner(ns, ns) * rhs;
       for (int a = 0; a < ns; ++a) {
         d.qdd(iv + a) = qdd(a);
+        if (kHybrid) d.tau(iv + a) = tau(iv + a);
         ap(cols[a]) += qdd(a);
       }
     }
     d.a[i] = ap;
     a_prev = ap;
   }
+}
+
+}  // namespace
+
+void aba_after_kinematics(const Model& m, Data& d, ConstVecRef tau) {
+  articulated_sweep<false>(m, d, tau, tau, nullptr);
+}
+
+void hybrid_dynamics_after_kinematics(const Model& m, Data& d, ConstVecRef tau, ConstVecRef qdd_prescribed,
+                                      const char* prescribed) {
+  articulated_sweep<true>(m, d, tau, qdd_prescribed, prescribed);
+}
+
+void hybrid_dynamics(const Model& m, Data& d, ConstVecRef q, ConstVecRef v, ConstVecRef tau,
+                     ConstVecRef qdd_prescribed, const char* prescribed) {
+  forward_kinematics(m, d, q, v);
+  hybrid_dynamics_after_kinematics(m, d, tau, qdd_prescribed, prescribed);
 }
 
 void aba(const Model& m, Data& d, ConstVecRef q, ConstVecRef v, ConstVecRef tau) {
