@@ -4,104 +4,14 @@
 
 #include <cmath>
 
-#include <scn/plugin/export.hpp>
-#include <scn/plugin/registry.hpp>
-#include <scn/solve/integrator.hpp>
-#include <scn/solve/system.hpp>
-
-#include "test_support.hpp"
-
-SCN_PLUGIN_DECLARE_STATIC(scn_actors);
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
+#include "shipped_fixtures.hpp"
 
 namespace scn::test {
 namespace {
 
-const plugin::Environment kEnvironment{};
-
 using mbd::JointType;
 using mbd::Vec3;
 using plugin::Settings;
-
-constexpr double g0 = 9.80665;  // standard gravity, the environment's default
-
-plugin::Registry& registry() {
-  static plugin::Registry r = [] {
-    plugin::Registry reg;
-    reg.add_static("scn_actors", SCN_PLUGIN_STATIC_ENTRY(scn_actors));
-    reg.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-    return reg;
-  }();
-  return r;
-}
-
-Settings::Value num(double v) {
-  Settings::Value x;
-  x.number = v;
-  return x;
-}
-Settings::Value sym(std::string text) {
-  Settings::Value x;
-  x.kind = plugin::ValueKind::symbol;
-  x.text = std::move(text);
-  return x;
-}
-
-void add(mbd::World& w, const std::string& module, const std::string& name, const plugin::Target& t,
-         const Settings& s) {
-  w.add_force(registry().create_force(module, w, name, t, s, kEnvironment));
-}
-
-// Drives a behaviour like the Actor model does: act() after each step, then check().
-struct Driver {
-  mbd::World& w;
-  solve::WorldSystem sys;
-  std::unique_ptr<solve::Integrator> integ;
-  TestContext c;
-  int seen = 0;
-  Driver(mbd::World& world, const Eigen::VectorXd& x0) : w(world), sys(world), c(world) {
-    solve::IntegratorOptions o;
-    o.step = 1e-3;
-    integ = solve::make_integrator("rk4", sys, o);
-    integ->reset(0.0, x0);
-    w.update(0.0, x0);
-  }
-  void sync() {
-    if (c.discontinuities != seen) {
-      seen = c.discontinuities;
-      integ->notify_discontinuity();
-    }
-  }
-  double run(plugin::ActorBehaviour& b, double dt, double t_end, bool stop_on_check = true) {
-    b.begin(c);
-    sync();
-    while (c.t < t_end - 1e-12) {
-      integ->advance(c.t + dt);
-      c.t = integ->time();
-      w.update(c.t, integ->state());
-      b.act(c, dt);
-      sync();
-      if (stop_on_check && b.check(c)) break;
-    }
-    b.end(c, false);
-    sync();
-    return c.t;
-  }
-};
-
-plugin::Target joint_target() {
-  plugin::Target t;
-  t.kind = plugin::TargetKind::joint;
-  t.multibody = 0;
-  t.joint = 0;
-  t.name = "J1";
-  return t;
-}
-
-// A 1 m, 10 kg pendulum under gravity (θ = 0 horizontal).
-mbd::MultibodySpec pendulum() {
-  return one_body("p", JointType::revolute, Vec3::UnitY(), 10.0, Vec3(1.0, 0.0, 0.0), {0.1, 0.5, 0.5});
-}
 
 // ---- motion drives (mode = motion, the default) ----
 

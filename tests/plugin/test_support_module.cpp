@@ -6,63 +6,19 @@
 
 #include <cmath>
 
-#include <scn/plugin/export.hpp>
-#include <scn/plugin/registry.hpp>
-#include <scn/solve/integrator.hpp>
 #include <scn/solve/statics.hpp>
-#include <scn/solve/system.hpp>
 
-#include "test_support.hpp"
-
-SCN_PLUGIN_DECLARE_STATIC(scn_forces);
+#include "shipped_fixtures.hpp"
 
 namespace scn::test {
 namespace {
 
-const plugin::Environment kEnv{};
-constexpr double g0 = 9.80665;
 
 using mbd::JointType;
 using mbd::Vec3;
 using plugin::Settings;
 
-plugin::Registry& forces() {
-  static plugin::Registry r = [] {
-    plugin::Registry reg;
-    reg.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-    return reg;
-  }();
-  return r;
-}
-
-Settings::Value num(double v) {
-  Settings::Value x;
-  x.number = v;
-  return x;
-}
-Settings::Value vec(Vec3 v) {
-  Settings::Value x;
-  x.kind = plugin::ValueKind::vector3;
-  x.vector = {v.x(), v.y(), v.z()};
-  return x;
-}
-Settings::Value body_ref(mbd::BodyRef b, std::string text) {
-  Settings::Value x;
-  x.kind = plugin::ValueKind::reference;
-  x.body = b;
-  x.text = std::move(text);
-  return x;
-}
-plugin::Target target(mbd::BodyRef b) {
-  plugin::Target t;
-  t.kind = plugin::TargetKind::body;
-  t.body = b;
-  t.name = "Block";
-  return t;
-}
-void add(mbd::World& w, const std::string& kind, const std::string& name, const plugin::Target& t, const Settings& s) {
-  w.add_force(forces().create_force(kind, w, name, t, s, kEnv));
-}
+plugin::Target target(mbd::BodyRef b) { return body_target(b, "Block"); }
 double observe(mbd::World& w, const std::string& element, const std::string& name) {
   const std::optional<double> v = plugin::observable(w.force(element), name);
   EXPECT_TRUE(v.has_value()) << element << "." << name;
