@@ -12,42 +12,9 @@ work="$(mktemp -d /tmp/scn-sweep-bench.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
-# One block on one wire, hoisted 1 m: 30 s of scenario.
-cat > "$work/hoist.scn" <<SCN
-param mass = 50 t
-param hoist_rate = 2 m/min
-gravity = [0, 0, -9.81] m/s^2
-integrator rk4 { step = $step }
-body Top {
-  fixed = true
-  point tip = [0, 0, 20] m
-}
-body Block {
-  mass = mass
-  shape = box(4 m, 4 m, 2 m)
-  point hook = [0, 0, 1] m
-}
-wire W1 {
-  from = Top.tip
-  to = Block.hook
-  length = 10 m
-  EA = 500 MN
-  damping = 20 kN.s/m
-  type = wire
-  parts = 1
-}
-force gravity G { }
-init {
-  W1.length = 10 m
-  Block.position = [0, 0, 9] m
-}
-action H "Hoist up" {
-  start at 0 s
-  do wire W1 rate = -hoist_rate
-  until W1.length reaches 9 m
-}
-stop when all done
-SCN
+# One block on one wire, hoisted 1 m: 30 s of scenario (the sweep tests' scenario).
+sed "s/step = 10 ms/step = $step/" "$root/tests/sweep/hoist.scn" > "$work/hoist.scn"
+grep -q "step = $step" "$work/hoist.scn" || { echo "throughput.sh: no rk4 step in tests/sweep/hoist.scn" >&2; exit 1; }
 grid="mass=40:70:${cases}t"
 
 now() { date +%s.%N; }

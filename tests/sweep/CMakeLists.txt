@@ -1,6 +1,7 @@
 # scn sweep: the sweep library (definition, draws, expansion) and the command end to end.
 scn_add_test(test_sweep SOURCES test_sweep.cpp test_sweep_cli.cpp
              DEPS scn::scn_sweep scn::scn_dsl nlohmann_json::nlohmann_json)
+target_compile_definitions(test_sweep PRIVATE SCN_SWEEP_HOIST_SCN="${CMAKE_CURRENT_SOURCE_DIR}/hoist.scn")
 if(TARGET scn)
   target_compile_definitions(test_sweep PRIVATE SCN_CLI_PATH="$<TARGET_FILE:scn>")
   add_dependencies(test_sweep scn)

@@ -32,45 +32,13 @@ inline std::string read(const std::string& path) {
   return ss.str();
 }
 
-// A block of `mass` on one wire under a fixed point, hoisted 1 m at `hoist_rate`; `step`
-// sets the run's cost.
+// The block on one wire of tests/sweep/hoist.scn, hoisted 1 m at `hoist_rate`; `step` sets
+// the run's cost.
 inline std::string hoist_scenario(const std::string& step = "10 ms") {
-  return R"(param mass = 50 t
-param hoist_rate = 2 m/min
-
-gravity = [0, 0, -9.81] m/s^2
-integrator rk4 { step = )" + step + R"( }
-
-body Top {
-  fixed = true
-  point tip = [0, 0, 20] m
-}
-body Block {
-  mass = mass
-  shape = box(4 m, 4 m, 2 m)
-  point hook = [0, 0, 1] m
-}
-wire W1 {
-  from = Top.tip
-  to = Block.hook
-  length = 10 m
-  EA = 500 MN
-  damping = 20 kN.s/m
-  type = wire
-  parts = 1
-}
-force gravity G { }
-init {
-  W1.length = 10 m
-  Block.position = [0, 0, 9] m
-}
-action H "Hoist up" {
-  start at 0 s
-  do wire W1 rate = -hoist_rate
-  until W1.length reaches 9 m
-}
-stop when all done
-)";
+  std::string text = read(SCN_SWEEP_HOIST_SCN);
+  const std::string::size_type at = text.find("step = 10 ms");
+  if (at != std::string::npos) text.replace(at + 7, 5, step);
+  return text;
 }
 
 }  // namespace scn::sweep::test
