@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <vector>
 
 #include <scn/env/spec.hpp>
 #include <scn/env/waves.hpp>
@@ -117,6 +118,30 @@ TEST(Spectra, VarianceOfTheSynthesisedElevationIsHsSquaredOver16) {
   const double mean = s / n, var = s2 / n - mean * mean;
   EXPECT_NEAR(mean, 0.0, 0.02);
   EXPECT_NEAR(var / (hs * hs / 16), 1.0, 0.03);
+}
+
+// The vectorisable cosine of the batch elevations against std::cos, over many periods.
+TEST(AiryWaves, FastCosineEqualsTheLibraryCosine) {
+  double worst = 0.0;
+  for (double x = -2.0e4; x <= 2.0e4; x += 0.7071) worst = std::max(worst, std::abs(fast_cos(x) - std::cos(x)));
+  for (double x = -7.0; x <= 7.0; x += 1e-4) worst = std::max(worst, std::abs(fast_cos(x) - std::cos(x)));
+  EXPECT_LT(worst, 2e-15);
+}
+
+// The batch elevations (the hydrostatic module's fast path) equal elevation() point by point,
+// also late in a long run and for waves from two headings.
+TEST(AiryWaves, BatchElevationsEqualThePointwiseOnes) {
+  auto comps = jonswap_components(2.0, 8.0, 3.3, 0.3, 11, 100, 30.0, g);
+  auto other = jonswap_components(1.0, 5.0, 1.0, -1.2, 12, 20, 30.0, g);
+  comps.insert(comps.end(), other.begin(), other.end());
+  const AiryWaveField f(comps, 0.0, 30.0, 1025.0, g);
+  std::vector<double> x, y, eta(37);
+  for (int i = 0; i < 37; ++i) x.push_back(-60.0 + 3.3 * i), y.push_back(25.0 - 1.7 * i);
+  for (double t : {0.0, 3.7, 611.0, 3599.9}) {
+    f.elevations(x.data(), y.data(), x.size(), t, eta.data());
+    for (std::size_t i = 0; i < x.size(); ++i)
+      EXPECT_NEAR(eta[i], f.elevation(x[i], y[i], t), 1e-12 * f.max_elevation()) << t << " " << i;
+  }
 }
 
 TEST(Spectra, SameSeedSameBytesOtherSeedOtherSea) {

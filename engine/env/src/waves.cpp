@@ -80,6 +80,24 @@ AiryWaveField::AiryWaveField(std::vector<Component> components, double level, do
     cos_b_.push_back(std::cos(c.heading));
     sin_b_.push_back(std::sin(c.heading));
     amplitude_sum_ += std::abs(c.amplitude);
+    amp_.push_back(c.amplitude);
+    kx_.push_back(c.wavenumber * std::cos(c.heading));
+    ky_.push_back(c.wavenumber * std::sin(c.heading));
+    omega_.push_back(c.omega);
+    phase_.push_back(c.phase);
+  }
+}
+
+void AiryWaveField::elevations(const double* x, const double* y, std::size_t n, double t, double* eta) const {
+  // Components outside, points inside: no reduction in the inner loop, so it vectorises, and
+  // each point sums its components in the order elevation() does.
+  const double* __restrict px = x;
+  const double* __restrict py = y;
+  double* __restrict pe = eta;
+  for (std::size_t i = 0; i < n; ++i) pe[i] = 0.0;
+  for (std::size_t c = 0; c < amp_.size(); ++c) {
+    const double a = amp_[c], kx = kx_[c], ky = ky_[c], th = phase_[c] - omega_[c] * t;
+    for (std::size_t i = 0; i < n; ++i) pe[i] += a * fast_cos(px[i] * kx + py[i] * ky + th);
   }
 }
 

@@ -51,12 +51,41 @@ std::vector<plugin::WaveField::Component> jonswap_components(double hs, double t
 
 /// The wave field: a fixed list of Airy components over a sea of given level, depth, density.
 /// Immutable; safe to read from several threads.
+/// cos x for any finite x, branch-free so that loops over it vectorise: x reduced to
+/// r ∈ [−π, π] by a two-part 2π (Cody–Waite), cos r = 1 − 2 sin²(r/2) with the Taylor series
+/// of sin to the 21st power on |r/2| ≤ π/2 (remainder below 3e-16). Absolute error ≲ 1e-15
+/// for |x| < 1e6.
+inline double fast_cos(double x) {
+  constexpr double inv_two_pi = 0.15915494309189533577;
+  constexpr double p1 = 6.28125;                    // 201/32: n·p1 exact for |n| < 2^44
+  constexpr double p2 = 1.9353071795864769253e-3;   // 2π − p1
+  const double n = __builtin_nearbyint(x * inv_two_pi);
+  const double h = 0.5 * ((x - n * p1) - n * p2);
+  const double h2 = h * h;
+  // sin h = h Σ (−1)^k h^{2k}/(2k+1)!, k = 0 … 10 (Horner).
+  double s = 1.0 / 51090942171709440000.0;
+  s = s * h2 - 1.0 / 121645100408832000.0;
+  s = s * h2 + 1.0 / 355687428096000.0;
+  s = s * h2 - 1.0 / 1307674368000.0;
+  s = s * h2 + 1.0 / 6227020800.0;
+  s = s * h2 - 1.0 / 39916800.0;
+  s = s * h2 + 1.0 / 362880.0;
+  s = s * h2 - 1.0 / 5040.0;
+  s = s * h2 + 1.0 / 120.0;
+  s = s * h2 - 1.0 / 6.0;
+  s = (s * h2 + 1.0) * h;
+  return 1.0 - 2.0 * s * s;
+}
+
 class AiryWaveField final : public plugin::WaveField {
  public:
   AiryWaveField(std::vector<Component> components, double level, double depth, double density, double gravity);
 
   [[nodiscard]] const std::vector<Component>& components() const override { return components_; }
   [[nodiscard]] double elevation(double x, double y, double t) const override;
+  /// Batch elevations: the components' phases in one vectorisable loop per point with a
+  /// polynomial cosine (fast_cos, absolute error below 1e-15), equal to elevation() within 1e-13 Σ|a_i|.
+  void elevations(const double* x, const double* y, std::size_t n, double t, double* eta) const override;
   [[nodiscard]] plugin::Point3 velocity(const plugin::Point3& p, double t) const override;
   [[nodiscard]] plugin::Point3 acceleration(const plugin::Point3& p, double t) const override;
   [[nodiscard]] double dynamic_pressure(const plugin::Point3& p, double t) const override;
@@ -73,6 +102,8 @@ class AiryWaveField final : public plugin::WaveField {
 
   std::vector<Component> components_;
   std::vector<double> cos_b_, sin_b_;
+  // Structure of arrays for the batch elevations: a_i, k_i cos β_i, k_i sin β_i, ω_i, φ_i.
+  std::vector<double> amp_, kx_, ky_, omega_, phase_;
   double level_, depth_, density_, gravity_;
   double amplitude_sum_ = 0;
 };

@@ -9,6 +9,7 @@
 // deterministic, so the same scenario gives the same bytes. They are immutable once built
 // and safe to read from several threads.
 #include <array>
+#include <cstddef>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -41,6 +42,12 @@ class WaveField {
   [[nodiscard]] virtual Point3 acceleration(const Point3& p, double t) const = 0;
   /// Dynamic pressure (Pa) at a point (ρ g a … Airy), 0 above the surface.
   [[nodiscard]] virtual double dynamic_pressure(const Point3& p, double t) const = 0;
+  /// Elevations at n points (x[i], y[i]) at one time, into eta[i]: the same values as
+  /// elevation(), within rounding. A field may override it with a faster batch evaluation
+  /// (ABI 5).
+  virtual void elevations(const double* x, const double* y, std::size_t n, double t, double* eta) const {
+    for (std::size_t i = 0; i < n; ++i) eta[i] = elevation(x[i], y[i], t);
+  }
 };
 
 /// Wind field: mean profile with height plus an optional gust, uniform over the horizontal
