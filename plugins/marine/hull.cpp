@@ -6,7 +6,9 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -148,6 +150,30 @@ Hull cylinder_hull(double radius, double length, const Vec3& centre, int segment
   return h;
 }
 
+Hull sphere_hull(double radius, const Vec3& centre, int segments) {
+  const int nu = std::max(4, segments), nv = std::max(2, segments / 2);
+  Hull h;
+  h.vertices.emplace_back(0, 0, -radius);
+  h.vertices.emplace_back(0, 0, radius);
+  for (int j = 1; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double th = std::numbers::pi * j / nv, ph = 2.0 * std::numbers::pi * i / nu;
+      h.vertices.emplace_back(radius * std::sin(th) * std::cos(ph), radius * std::sin(th) * std::sin(ph),
+                              -radius * std::cos(th));
+    }
+  auto at = [&](int i, int j) { return 2 + (j - 1) * nu + (i % nu); };
+  for (int i = 0; i < nu; ++i) h.triangles.push_back({0, at(i + 1, 1), at(i, 1)});
+  for (int j = 1; j + 1 < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      h.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      h.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  for (int i = 0; i < nu; ++i) h.triangles.push_back({1, at(i, nv - 1), at(i + 1, nv - 1)});
+  const double scale = std::cbrt(4.0 / 3.0 * std::numbers::pi * radius * radius * radius / h.volume());
+  for (Vec3& v : h.vertices) v = scale * v + centre;
+  return h;
+}
+
 void check_closed(Hull& hull, const std::string& who) {
   if (hull.triangles.size() < 4) throw std::runtime_error(who + ": the hull has fewer than 4 triangles");
   std::map<std::pair<int, int>, int> edges;
@@ -200,39 +226,160 @@ void place(const Hull& hull, const Mat3& R, const Vec3& p, std::vector<Vec3>& wo
   for (std::size_t i = 0; i < hull.vertices.size(); ++i) world[i] = R * hull.vertices[i] + p;
 }
 
+namespace {
+
+// One triangle's wetted part (corners relative to O) added to w: whole, clipped or nothing.
+void add_wetted(const Corner (&c)[3], double rho_g, Wetted& w, Vec3& first) {
+  const int wet = (c[0].h <= 0.0) + (c[1].h <= 0.0) + (c[2].h <= 0.0);
+  if (wet == 0) return;
+  if (wet == 3) {
+    add_triangle(c[0], c[1], c[2], rho_g, w, first);
+    return;
+  }
+  // Sutherland–Hodgman against h ≤ 0: the wetted polygon (3 or 4 corners) in the same order.
+  Corner poly[4];
+  int n = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Corner& a = c[k];
+    const Corner& b = c[(k + 1) % 3];
+    if (a.h <= 0.0) poly[n++] = a;
+    if ((a.h <= 0.0) != (b.h <= 0.0)) {
+      const double s = a.h / (a.h - b.h);
+      poly[n++] = {a.r + s * (b.r - a.r), 0.0, a.e + s * (b.e - a.e)};
+    }
+  }
+  for (int k = 1; k + 1 < n; ++k) add_triangle(poly[0], poly[k], poly[k + 1], rho_g, w, first);
+}
+
+Mat3 cross_matrix(const Vec3& v) {
+  Mat3 m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+}  // namespace
+
 Wetted integrate(const Hull& hull, const std::vector<Vec3>& world, const std::vector<double>& eta, double rho_g,
                  const Vec3& O) {
   Wetted w;
   Vec3 first = Vec3::Zero();
   for (const auto& t : hull.triangles) {
     Corner c[3];
-    int wet = 0;
     for (int k = 0; k < 3; ++k) {
       const auto i = static_cast<std::size_t>(t[k]);
       c[k] = {world[i] - O, world[i].z() - eta[i], eta[i] - O.z()};
-      wet += c[k].h <= 0.0;
     }
-    if (wet == 0) continue;
-    if (wet == 3) {
-      add_triangle(c[0], c[1], c[2], rho_g, w, first);
-      continue;
-    }
-    // Sutherland–Hodgman against h ≤ 0: the wetted polygon (3 or 4 corners) in the same order.
-    Corner poly[4];
-    int n = 0;
-    for (int k = 0; k < 3; ++k) {
-      const Corner& a = c[k];
-      const Corner& b = c[(k + 1) % 3];
-      if (a.h <= 0.0) poly[n++] = a;
-      if ((a.h <= 0.0) != (b.h <= 0.0)) {
-        const double s = a.h / (a.h - b.h);
-        poly[n++] = {a.r + s * (b.r - a.r), 0.0, a.e + s * (b.e - a.e)};
-      }
-    }
-    for (int k = 1; k + 1 < n; ++k) add_triangle(poly[0], poly[k], poly[k + 1], rho_g, w, first);
+    add_wetted(c, rho_g, w, first);
   }
   w.centre = w.volume > 0 ? Vec3(O + first / w.volume) : O;
   return w;
+}
+
+CalmHull::CalmHull(const Hull& hull, int leaf_size) : vertices_(hull.vertices), tris_(hull.triangles) {
+  nodes_.reserve(2 * tris_.size() / static_cast<std::size_t>(std::max(1, leaf_size)) + 2);
+  if (!tris_.empty()) build(0, static_cast<int>(tris_.size()), std::max(1, leaf_size));
+}
+
+int CalmHull::build(int first, int count, int leaf_size) {
+  const auto& V = vertices_;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  Vec3 clo = lo, chi = hi;
+  Sums sums;
+  for (int k = first; k < first + count; ++k) {
+    const auto& t = tris_[static_cast<std::size_t>(k)];
+    const Vec3 &a = V[t[0]], &b = V[t[1]], &c = V[t[2]];
+    lo = lo.cwiseMin(a).cwiseMin(b).cwiseMin(c);
+    hi = hi.cwiseMax(a).cwiseMax(b).cwiseMax(c);
+    const Vec3 centroid = (a + b + c) / 3.0;
+    clo = clo.cwiseMin(centroid);
+    chi = chi.cwiseMax(centroid);
+    const Vec3 nA = 0.5 * (b - a).cross(c - a);
+    const Vec3 s = a + b + c;
+    const Mat3 S = (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose()) / 12.0;
+    sums.N += nA;
+    sums.P += nA * centroid.transpose();
+    sums.G -= cross_matrix(nA) * S;
+    sums.H += centroid.cross(nA);
+  }
+  const int id = static_cast<int>(nodes_.size());
+  nodes_.push_back({0.5 * (lo + hi), 0.5 * (hi - lo), -1, -1, first, count, sums});
+  int axis = 0;
+  const Vec3 extent = chi - clo;
+  extent.maxCoeff(&axis);
+  if (count <= leaf_size || !(extent[axis] > 0)) return id;
+  const int half = count / 2;
+  auto key = [&](const std::array<int, 3>& t) { return V[t[0]][axis] + V[t[1]][axis] + V[t[2]][axis]; };
+  std::nth_element(tris_.begin() + first, tris_.begin() + first + half, tris_.begin() + first + count,
+                   [&](const auto& x, const auto& y) { return key(x) < key(y); });
+  const int left = build(first, half, leaf_size);
+  const int right = build(first + half, count - half, leaf_size);
+  nodes_[static_cast<std::size_t>(id)].left = left;
+  nodes_[static_cast<std::size_t>(id)].right = right;
+  return id;
+}
+
+CalmHull::Result CalmHull::integrate(const Mat3& R, const Vec3& p, double level, double rho_g) const {
+  Result out;
+  visited_ = 0;
+  if (nodes_.empty()) return out;
+  const auto& V = vertices_;
+  const Vec3 a = R.row(2).transpose();  // h(v) = a·v + c0
+  const Vec3 abs_a = a.cwiseAbs();
+  const double c0 = p.z() - level;
+  Sums wet;           // nodes wholly below the level
+  Wetted cut;         // clipped triangles, world axes about p
+  Vec3 first = Vec3::Zero();
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[static_cast<std::size_t>(stack[--top])];
+    const double hc = a.dot(n.centre) + c0, hr = abs_a.dot(n.half);
+    if (hc - hr > 0.0) continue;  // wholly above
+    if (hc + hr <= 0.0) {         // wholly below (every vertex h ≤ 0, as integrate() counts wet)
+      wet.add(n.sums);
+      continue;
+    }
+    if (n.left >= 0) {
+      stack[top++] = n.left;
+      stack[top++] = n.right;
+      continue;
+    }
+    for (int k = n.first; k < n.first + n.count; ++k) {
+      const auto& t = tris_[static_cast<std::size_t>(k)];
+      Corner c[3];
+      for (int j = 0; j < 3; ++j) {
+        const Vec3& v = V[t[j]];
+        c[j] = {R * v, a.dot(v) + c0, -c0};
+      }
+      add_wetted(c, rho_g, cut, first);
+      ++visited_;
+    }
+  }
+  const Vec3 Pa = wet.P * a;
+  out.volume = a.dot(Pa) + c0 * a.dot(wet.N) + cut.volume;
+  out.force = rho_g * (R * (Pa + c0 * wet.N)) + cut.force;
+  out.moment = rho_g * (R * (wet.G * a + c0 * wet.H)) + cut.moment;
+  // Lowest vertex: depth-first, nearer child first, boxes that cannot hold a lower one pruned.
+  double best = std::numeric_limits<double>::infinity();
+  top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[static_cast<std::size_t>(stack[--top])];
+    if (a.dot(n.centre) - abs_a.dot(n.half) >= best) continue;
+    if (n.left >= 0) {
+      const Node& l = nodes_[static_cast<std::size_t>(n.left)];
+      const Node& r = nodes_[static_cast<std::size_t>(n.right)];
+      const bool left_first = a.dot(l.centre) - abs_a.dot(l.half) <= a.dot(r.centre) - abs_a.dot(r.half);
+      stack[top++] = left_first ? n.right : n.left;
+      stack[top++] = left_first ? n.left : n.right;
+      continue;
+    }
+    for (int k = n.first; k < n.first + n.count; ++k)
+      for (int j : tris_[static_cast<std::size_t>(k)]) best = std::min(best, a.dot(V[j]));
+  }
+  out.zmin = best + p.z();
+  return out;
 }
 
 }  // namespace scn::plugins::marine

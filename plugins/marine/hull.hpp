@@ -38,6 +38,9 @@ Hull box_hull(const Vec3& size, const Vec3& centre, double panel = 0.0);
 /// Vertical cylinder (axis along z) of `radius` and `length` centred at `centre`, as a prism of
 /// `segments` sides whose polygon has the circle's area (radius scaled by √(2π/(n sin(2π/n)))).
 Hull cylinder_hull(double radius, double length, const Vec3& centre, int segments = 96, double panel = 0.0);
+/// Sphere of `radius` centred at `centre`: a UV sphere of `segments` meridians and
+/// segments/2 parallels, scaled so that its volume is 4/3 π radius³.
+Hull sphere_hull(double radius, const Vec3& centre, int segments = 48);
 /// A closed mesh from an STL or OBJ file (through Assimp), coordinates times `scale`.
 /// Throws std::runtime_error naming the file and what is wrong (unreadable, not closed).
 Hull read_hull(const std::string& path, double scale = 1.0);
@@ -61,5 +64,52 @@ void place(const Hull& hull, const Mat3& R, const Vec3& p, std::vector<Vec3>& wo
 /// the surface above each vertex, m), with ρ g = `rho_g` (N/m³), moments about O.
 Wetted integrate(const Hull& hull, const std::vector<Vec3>& world, const std::vector<double>& eta, double rho_g,
                  const Vec3& O);
+
+/// The calm-sea fast path of integrate(): the same volume, force and moment about the body
+/// origin for a horizontal surface z = level, without visiting every triangle. A bounding-volume
+/// hierarchy of the triangles (body frame, axis-aligned boxes) stores per node the closed-form
+/// wetted integrals of its triangles as if wholly wet. With a = Rᵀ e_z and c₀ = p_z − level,
+/// the height above the level is h(v) = a·v + c₀ (linear in the body frame), so per triangle
+///   ∇ = (a·nA)(a·c) + c₀ a·nA,   ∫ h n dA = nA (c·a) + c₀ nA,
+///   ∫ (v × n) h dA = −[nA]× S' a + c₀ c × nA,   S' = (Σ vᵢvᵢᵀ + (Σvᵢ)(Σvᵢ)ᵀ)/12,
+/// with nA the area-weighted outward normal and c the centroid: sums of N = Σ nA, P = Σ nA cᵀ,
+/// G = −Σ [nA]× S', H = Σ c × nA, turned to world axes by R. A node wholly below the level adds
+/// its sums, one wholly above is skipped, and only the triangles of leaves the level cuts are
+/// clipped as integrate() does. The lowest vertex comes from a branch-and-bound search.
+class CalmHull {
+ public:
+  explicit CalmHull(const Hull& hull, int leaf_size = 4);
+  struct Result {
+    double volume = 0;           ///< ∇ (m³)
+    Vec3 force = Vec3::Zero();   ///< pressure force (N, world)
+    Vec3 moment = Vec3::Zero();  ///< about p (N·m, world)
+    double zmin = 0;             ///< world z of the lowest vertex (m)
+  };
+  /// The hull at pose (R, p) under the level z = `level`, ρ g = `rho_g`: integrate() with
+  /// eta = level everywhere and O = p, within rounding.
+  [[nodiscard]] Result integrate(const Mat3& R, const Vec3& p, double level, double rho_g) const;
+  /// Triangles clipped or integrated one by one in the last call (for tests and benchmarks).
+  [[nodiscard]] int last_visited() const { return visited_; }
+
+ private:
+  struct Sums {
+    Vec3 N = Vec3::Zero(), H = Vec3::Zero();
+    Mat3 P = Mat3::Zero(), G = Mat3::Zero();
+    void add(const Sums& o) {
+      N += o.N, H += o.H, P += o.P, G += o.G;
+    }
+  };
+  struct Node {
+    Vec3 centre, half;     // axis-aligned box of the node's vertices
+    int left = -1, right = -1;  // children; −1: a leaf
+    int first = 0, count = 0;   // leaf: tris_[first, first + count)
+    Sums sums;
+  };
+  int build(int first, int count, int leaf_size);
+  std::vector<Vec3> vertices_;
+  std::vector<std::array<int, 3>> tris_;
+  std::vector<Node> nodes_;
+  mutable int visited_ = 0;
+};
 
 }  // namespace scn::plugins::marine

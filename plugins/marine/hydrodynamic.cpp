@@ -516,8 +516,14 @@ class HydrodynamicModule final : public ForceModuleKind {
     p.memory = number_or_default(m_.settings, s, "memory");
     p.memory_step = number_or_default(m_.settings, s, "memory_step");
     if (p.memory_step > p.memory / 2) throw SettingError(who + ": memory_step must be at most half of memory");
-    p.linear << vec("linear_damping"), vec("angular_damping");
-    p.quadratic << vec("quadratic_damping"), vec("angular_quadratic_damping");
+    // Element by element: GCC 12 reports a false -Warray-bounds for a Vec3 comma-initialised
+    // into a 6-vector with AVX (-march=native), which -Werror turns into a build failure.
+    const mbd::Vec3 c1 = vec("linear_damping"), c1r = vec("angular_damping"), c2 = vec("quadratic_damping"),
+                    c2r = vec("angular_quadratic_damping");
+    for (int k = 0; k < 3; ++k) {
+      p.linear(k) = c1(k), p.linear(k + 3) = c1r(k);
+      p.quadratic(k) = c2(k), p.quadratic(k + 3) = c2r(k);
+    }
     Environment e = env;
     if (sym("excitation", "on") == "off") e.sea.waves.reset();
     (void)w;

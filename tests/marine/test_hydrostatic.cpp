@@ -8,7 +8,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
+#include <tuple>
+#include <vector>
 
 #include <scn/env/spec.hpp>
 #include <scn/mbd/world.hpp>
@@ -218,6 +221,59 @@ TEST(Cylinder, VerticalCylinderDisplacesPiR2T) {
   EXPECT_NEAR(w.centre.z(), -2.0, 1e-12);
 }
 
+// The calm fast path (CalmHull: closed forms per node of a bounding-volume hierarchy, only the
+// waterline's triangles clipped) equals the triangle-by-triangle integration at any pose: dry,
+// wholly submerged, heeled past the deck edge, capsized.
+TEST(CalmHull, EqualsTheExactIntegrationAtAnyPose) {
+  const std::vector<std::pair<const char*, Hull>> hulls = {
+      {"barge", barge()},
+      {"panelled barge", box_hull({L, B, D}, {0, 0, D / 2}, 5.0)},
+      {"cylinder", cylinder_hull(3.0, 10.0, {0.5, -0.2, 1.0}, 64, 2.0)},
+      {"sphere", sphere_hull(10.0, {0, 0, 0}, 70)},
+  };
+  for (const auto& [name, h] : hulls) {
+    const CalmHull fast(h);
+    const double size = std::sqrt(h.vertices.front().squaredNorm()) + 10.0;
+    int poses = 0;
+    for (double z : {-30.0, -3.0, -0.7, 0.0, 1.3, 25.0})
+      for (double phi : {0.0, 0.05, 0.6, 2.0, pi})
+        for (double theta : {0.0, -0.03, 0.4}) {
+          const Mat3 R = (Eigen::AngleAxisd(0.3 + phi, Vec3::UnitZ()) * Eigen::AngleAxisd(theta, Vec3::UnitY()) *
+                          Eigen::AngleAxisd(phi, Vec3::UnitX()))
+                             .toRotationMatrix();
+          const Vec3 p(12.0, -4.0, z);
+          std::vector<Vec3> w;
+          place(h, R, p, w);
+          const Wetted ref = integrate(h, w, std::vector<double>(w.size(), 0.0), rho * g, p);
+          const CalmHull::Result r = fast.integrate(R, p, 0.0, rho * g);
+          const double V = h.volume(), F = rho * g * V;
+          EXPECT_NEAR(r.volume, ref.volume, 1e-11 * V) << name << " " << z << " " << phi << " " << theta;
+          EXPECT_NEAR((r.force - ref.force).norm(), 0.0, 1e-11 * F) << name << " " << z << " " << phi;
+          EXPECT_NEAR((r.moment - ref.moment).norm(), 0.0, 1e-11 * F * size) << name << " " << z << " " << phi;
+          double zmin = std::numeric_limits<double>::infinity();
+          for (const Vec3& v : w) zmin = std::min(zmin, v.z());
+          EXPECT_NEAR(r.zmin, zmin, 1e-12 * size) << name;
+          ++poses;
+        }
+    EXPECT_EQ(poses, 90);
+  }
+  // Half immersed, the sphere of 70 × 35 facets clips only a band of its 4 760 triangles.
+  const Hull s = sphere_hull(10.0, {0, 0, 0}, 70);
+  const CalmHull fast(s);
+  (void)fast.integrate(Mat3(Eigen::AngleAxisd(0.1, Vec3::UnitX())), {0, 0, 0.3}, 0.0, rho * g);
+  EXPECT_LT(fast.last_visited(), static_cast<int>(s.triangles.size()) / 10);
+}
+
+// The sphere hull keeps the sphere's volume; its equator is on a parallel, so half of it is
+// below a level through its centre (Archimedes for the half-immersed sphere).
+TEST(Hull, SphereHullHasTheSpheresVolume) {
+  const Hull h = sphere_hull(4.0, {0, 0, 1.0}, 48);
+  EXPECT_NEAR(h.volume(), 4.0 / 3 * pi * 64, 1e-9);
+  const Wetted w = calm(h, Mat3::Identity(), {0, 0, -1.0});
+  EXPECT_NEAR(w.volume, 2.0 / 3 * pi * 64, 1e-9);
+  EXPECT_NEAR(w.force.z(), rho * g * 2.0 / 3 * pi * 64, 1e-6);
+}
+
 // Wrench about O (the reference point on the body) of the exact module at heave ζ, roll φ,
 // pitch θ about O, for a hull whose origin sits `o` below O.
 Eigen::Matrix<double, 3, 1> wrench(const Hull& h, double o, double zeta, double phi, double theta) {
@@ -412,6 +468,86 @@ TEST(HydrostaticModule, IncidentSurfaceLiftsTheHullWithTheWave) {
   }
 }
 
+// The exact module in waves: the gathered batch elevations at the vertices that can be wet give
+// the buoyancy of the triangle-by-triangle integration with elevation() at every vertex.
+TEST(HydrostaticModule, IncidentFastPathEqualsTheExactIntegration) {
+  env::SeaSpec sea;
+  sea.present = true;
+  sea.density = rho;
+  sea.depth = 30;
+  sea.waves.kind = env::WaveSpec::Kind::jonswap;
+  sea.waves.height = 2;
+  sea.waves.period = 8;
+  sea.waves.components = 100;
+  sea.waves.seed = 7;
+  const plugin::Environment env = env::build_environment(sea, env::AirSpec{}, g);
+  const Vec3 size(40, 12, 6);
+  auto wp = floating_box(size, 1000);
+  mbd::World& w = *wp;
+  plugin::Settings hs;
+  hs.set("size", vec(size));
+  hs.set("surface", sym("incident"));
+  hs.set("panel", num(3.0));
+  auto& h = w.add_force(registry().create_force("hydrostatic", w, "H", target(w), hs, env));
+  const Hull hull = box_hull(size, {0, 0, 0}, 3.0);
+  const auto* src = dynamic_cast<const plugin::ObservableSource*>(&plugin::unwrap(h));
+  for (const auto& [t, z, phi] : {std::tuple{0.0, 0.0, 0.0}, std::tuple{7.3, -1.5, 0.2}, std::tuple{100.0, 2.5, -0.5},
+                                  std::tuple{1234.5, -9.0, 0.1}, std::tuple{50.0, 9.0, 0.0}}) {
+    Eigen::VectorXd x = w.initial_state();
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(phi, Vec3::UnitX()));
+    x(0) = 3.0, x(2) = z;
+    x(3) = q.w(), x(4) = q.x(), x(5) = q.y(), x(6) = q.z();
+    w.update(t, x);
+    std::vector<Vec3> world;
+    place(hull, q.toRotationMatrix(), {3.0, 0, z}, world);
+    std::vector<double> eta(world.size());
+    for (std::size_t i = 0; i < world.size(); ++i) eta[i] = env.sea.waves->elevation(world[i].x(), world[i].y(), t);
+    const Wetted ref = integrate(hull, world, eta, rho * g, {3.0, 0, z});
+    EXPECT_NEAR(*src->observable("buoyancy"), ref.force.z(), 1e-10 * rho * g * 40 * 12 * 6) << t;
+    EXPECT_NEAR(*src->observable("displaced_volume"), ref.volume, 1e-10 * 40 * 12 * 6) << t;
+  }
+}
+
+// Without `hull` and `size` the hull is the body's shape: box, vertical cylinder (radius,
+// length) or sphere, centred at the body origin like the shape.
+TEST(HydrostaticModule, HullFromTheBodysShape) {
+  auto volume = [&](mbd::Shape shape, double z, const plugin::Settings& extra) {
+    std::unique_ptr<mbd::World> wp;
+    mbd::MultibodySpec s;
+    s.name = "float";
+    mbd::BodySpec b;
+    b.name = "box";
+    b.mass = 1000;
+    b.inertia = Mat3::Identity() * 1000;
+    b.shape = shape;
+    s.bodies.push_back(b);
+    mbd::JointSpec j;
+    j.name = "J";
+    j.type = mbd::JointType::free;
+    j.parent = "world";
+    j.child = "box";
+    s.joints.push_back(j);
+    wp = std::make_unique<mbd::World>();
+    wp->add_multibody(mbd::Model(s));
+    auto& h = wp->add_force(registry().create_force("hydrostatic", *wp, "H", target(*wp), extra, sea_env()));
+    Eigen::VectorXd x = wp->initial_state();
+    x(2) = z;
+    wp->update(0.0, x);
+    return *dynamic_cast<const plugin::ObservableSource*>(&plugin::unwrap(h))->observable("displaced_volume");
+  };
+  const plugin::Settings none;
+  plugin::Settings by_name;
+  by_name.set("hull", sym("shape"));
+  EXPECT_NEAR(volume({mbd::Shape::Kind::box, {10, 4, 2}}, 0.2, none), 10 * 4 * 0.8, 1e-9);  // keel 1 m below the origin
+  EXPECT_NEAR(volume({mbd::Shape::Kind::box, {10, 4, 2}}, 0.2, by_name), 10 * 4 * 0.8, 1e-9);
+  EXPECT_NEAR(volume({mbd::Shape::Kind::cylinder, {2, 6, 0}}, -1.0, none), pi * 4 * 4, 1e-9);  // π r² T, T = 3 + 1
+  EXPECT_NEAR(volume({mbd::Shape::Kind::sphere, {3, 0, 0}}, 0.0, none), 2.0 / 3 * pi * 27, 1e-9);
+  // An explicit box still wins over the shape.
+  plugin::Settings box;
+  box.set("size", vec({10, 4, 4}));
+  EXPECT_NEAR(volume({mbd::Shape::Kind::box, {10, 4, 2}}, 0.2, box), 10 * 4 * 1.8, 1e-9);
+}
+
 TEST(HydrostaticModule, RefusesBadSettingsWithClearMessages) {
   auto wp = floating_box({10, 4, 2}, 1000);
   mbd::World& w = *wp;
@@ -438,6 +574,11 @@ TEST(HydrostaticModule, RefusesBadSettingsWithClearMessages) {
   EXPECT_EQ(message(mesh, sea_env()), "hydrostatic 'H': hull = mesh needs file = \"hull.stl\" (STL or OBJ)");
   plugin::Settings none;
   EXPECT_EQ(message(none, sea_env()), "hydrostatic 'H': hull = box needs size = [L, B, D] m");
+  plugin::Settings shape;
+  shape.set("hull", sym("shape"));
+  EXPECT_EQ(message(shape, sea_env()),
+            "hydrostatic 'H': hull = shape but body 'box' has no shape; give it one (shape = box(L, B, D) | "
+            "cylinder(r, l) | sphere(r)) or set hull = box | cylinder | mesh with size or file");
 }
 
 }  // namespace
