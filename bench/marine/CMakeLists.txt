@@ -3,7 +3,7 @@ if(NOT benchmark_FOUND)
   message(STATUS "bench/marine: Google Benchmark not found, benchmark not built")
 else()
   add_executable(scn_bench_marine bench_marine.cpp)
-  target_link_libraries(scn_bench_marine PRIVATE scn_plugin scn_marine_static scn_forces_static scn_solve scn_mbd
+  target_link_libraries(scn_bench_marine PRIVATE scn_plugin scn_marine_static scn_forces_static scn_env scn_solve scn_mbd
                                                  benchmark::benchmark)
   target_include_directories(scn_bench_marine PRIVATE ${PROJECT_SOURCE_DIR}/plugins/marine)
   scn_warnings(scn_bench_marine)

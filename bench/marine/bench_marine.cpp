@@ -7,6 +7,9 @@
 //                     damping; counter realtime_factor = simulated time / wall time.
 //   BM_MooredBody8LumpedLines  the same with `model = lumped`, 20 segments per line (115 kg/m,
 //                     d = 0.14 m: about the same submerged weight).
+//   BM_MooredBody8LinesInWaves  the catenary case in a sea: gravity and the exact hydrostatic
+//                     module on the box (5 m panels) clipped by a JONSWAP sea (Hs 2 m, Tp 8 s,
+//                     100 components, 30° off the bow) instead of the linear stand-in.
 // Run: build/release/bench/marine/scn_bench_marine
 #include <benchmark/benchmark.h>
 
@@ -16,6 +19,7 @@
 #include <numbers>
 #include <vector>
 
+#include <scn/env/spec.hpp>
 #include <scn/mbd/forces.hpp>
 #include <scn/plugin/export.hpp>
 #include <scn/plugin/registry.hpp>
@@ -86,11 +90,24 @@ plugin::Settings::Value num(double v) {
   return x;
 }
 
-void moored_body(benchmark::State& state, int segments) {
+plugin::Environment sea_environment() {
+  env::SeaSpec sea;
+  sea.present = true;
+  sea.depth = 100;
+  sea.waves.kind = env::WaveSpec::Kind::jonswap;
+  sea.waves.height = 2;
+  sea.waves.period = 8;
+  sea.waves.heading = 30.0 * std::numbers::pi / 180.0;
+  sea.waves.components = 100;
+  sea.waves.seed = 7;
+  return env::build_environment(sea, env::AirSpec{});
+}
+
+void moored_body(benchmark::State& state, int segments, bool waves = false) {
   plugin::Registry reg;
   reg.add_static("scn_marine", SCN_PLUGIN_STATIC_ENTRY(scn_marine));
   reg.add_static("scn_forces", SCN_PLUGIN_STATIC_ENTRY(scn_forces));
-  const plugin::Environment env{};
+  const plugin::Environment env = waves ? sea_environment() : plugin::Environment{};
   const double m = 1e7, Lx = 100.0, By = 30.0, Dz = 8.0;
   mbd::MultibodySpec spec;
   spec.name = "barge";
@@ -139,11 +156,30 @@ void moored_body(benchmark::State& state, int segments) {
     F0 += marine::solve_catenary(kChain, 560.0, 100.0).V;
   }
   const double rho_g = 1025.0 * 9.80665;
-  w.add_force(std::make_unique<Restoring>(body, rho_g * Lx * By, F0, rho_g * Lx * By * By * By / 12.0));
   plugin::Target t;
   t.kind = plugin::TargetKind::body;
   t.body = body;
   t.name = "B";
+  if (waves) {
+    // Floating with the fairleads (body origin) on the level: draft T carries the mass and the lines' pull.
+    const double T = (m * env.gravity + F0) / (rho_g * Lx * By);
+    plugin::Settings h;
+    plugin::Settings::Value v;
+    v.kind = plugin::ValueKind::vector3;
+    v.vector = {Lx, By, Dz};
+    h.set("size", v);
+    v.vector = {0.0, 0.0, Dz / 2 - T};
+    h.set("centre", v);
+    plugin::Settings::Value sym;
+    sym.kind = plugin::ValueKind::symbol;
+    sym.text = "incident";
+    h.set("surface", sym);
+    h.set("panel", num(5.0));
+    w.add_force(reg.create_force("hydrostatic", w, "H", t, h, env));
+    w.add_force(reg.create_force("gravity", w, "G", {}, {}, env));
+  } else {
+    w.add_force(std::make_unique<Restoring>(body, rho_g * Lx * By, F0, rho_g * Lx * By * By * By / 12.0));
+  }
   plugin::Settings d;
   d.set("linear", num(2e5));
   d.set("angular", num(1e8));
@@ -155,7 +191,7 @@ void moored_body(benchmark::State& state, int segments) {
   auto integ = solve::make_integrator("rk4", sys, o);
   Eigen::VectorXd x0 = w.initial_state();
   x0(0) = 3.0;  // offset 3 m in surge and released
-  const double horizon = 600.0;  // s simulated per iteration
+  const double horizon = waves ? 60.0 : 600.0;  // s simulated per iteration
   double wall = 0.0, cpu = 0.0;
   for (auto _ : state) {
     integ->reset(0.0, x0);
@@ -176,6 +212,8 @@ void BM_MooredBody8Lines(benchmark::State& state) { moored_body(state, 0); }
 BENCHMARK(BM_MooredBody8Lines)->Unit(benchmark::kMillisecond);
 void BM_MooredBody8LumpedLines(benchmark::State& state) { moored_body(state, 20); }
 BENCHMARK(BM_MooredBody8LumpedLines)->Unit(benchmark::kMillisecond);
+void BM_MooredBody8LinesInWaves(benchmark::State& state) { moored_body(state, 0, true); }
+BENCHMARK(BM_MooredBody8LinesInWaves)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <map>
+#include <vector>
 
 #include "catenary.hpp"
 #include "scn/dsl/frontend.hpp"
@@ -93,6 +95,59 @@ TEST(MooredBargeExample, OffsetIsWindForceOverMooringStiffness) {
   // the line anchored upwind (M3, at −x −y) is pulled tighter than the one downwind (M1)
   EXPECT_GT(row["M3.fairlead_tension"], row["M1.fairlead_tension"]);
   EXPECT_LT(row["M3.laid_length"], row["M1.laid_length"]);
+}
+
+// Every row of timeseries.csv by column name.
+std::map<std::string, std::vector<double>> columns(const fs::path& file) {
+  std::ifstream f(file);
+  std::string header, line;
+  std::getline(f, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string h; std::getline(hs, h, ',');) names.push_back(h);
+  std::map<std::string, std::vector<double>> out;
+  while (std::getline(f, line)) {
+    if (line.empty()) continue;
+    std::stringstream ls(line);
+    std::size_t k = 0;
+    for (std::string v; std::getline(ls, v, ',') && k < names.size(); ++k) out[names[k]].push_back(std::atof(v.c_str()));
+  }
+  return out;
+}
+
+// examples/moored_barge_waves.scn (the moored barge in wind and a JONSWAP sea), shortened to
+// 3 minutes: the waves move the barge, which heaves about its calm draft (mean heave −1 m, the
+// body origin 1 m below the level: ρ L B T = m) and stays on lines that carry tension below
+// their breaking load.
+TEST(MooredBargeExample, RidesTheWavesOnItsLines) {
+  const test::Shipped shipped;
+  dsl::LoadOptions lo = shipped.options();
+  lo.overrides = {{"duration", "3 min"}};
+  const dsl::LoadResult loaded = dsl::load_file(test::source_dir() + "/examples/moored_barge_waves.scn", lo);
+  ASSERT_EQ(loaded.diagnostics.error_count(), 0u) << test::diagnostics(loaded);
+  runtime::Simulation sim = shipped.simulation(loaded);
+  runtime::RunOptions o;
+  o.record_interval = 0.5;
+  const fs::path out = scn::test::scratch("example_moored_barge_waves");
+  o.output_dir = out.string();
+  sim.run(o);
+  auto c = columns(out / "timeseries.csv");
+  for (const char* k : {"Barge.x", "Barge.z", "M1.fairlead_tension", "M3.fairlead_tension"})
+    ASSERT_FALSE(c[k].empty()) << "no column " << k;
+  const auto& z = c["Barge.z"];
+  ASSERT_GT(z.size(), 300u);
+  double mean = 0, var = 0;
+  for (double v : z) mean += v;
+  mean /= static_cast<double>(z.size());
+  for (double v : z) var += (v - mean) * (v - mean);
+  const double sd = std::sqrt(var / static_cast<double>(z.size()));
+  EXPECT_NEAR(mean, -1.0, 0.05);
+  EXPECT_GT(sd, 0.02);  // the waves (Hs 2 m) heave the barge
+  for (const char* k : {"M1.fairlead_tension", "M2.fairlead_tension", "M3.fairlead_tension", "M4.fairlead_tension"})
+    for (double T : c[k]) {
+      ASSERT_GT(T, 0.0) << k;
+      ASSERT_LT(T, 5.5e6) << k;
+    }
 }
 
 }  // namespace
