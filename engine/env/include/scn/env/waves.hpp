@@ -49,8 +49,6 @@ std::vector<plugin::WaveField::Component> jonswap_components(double hs, double t
                                                              std::uint64_t seed, int components, double depth,
                                                              double gravity);
 
-/// The wave field: a fixed list of Airy components over a sea of given level, depth, density.
-/// Immutable; safe to read from several threads.
 /// cos x for any finite x, branch-free so that loops over it vectorise: x reduced to
 /// r ∈ [−π, π] by a two-part 2π (Cody–Waite), cos r = 1 − 2 sin²(r/2) with the Taylor series
 /// of sin to the 21st power on |r/2| ≤ π/2 (remainder below 3e-16). Absolute error ≲ 1e-15
@@ -77,6 +75,8 @@ inline double fast_cos(double x) {
   return 1.0 - 2.0 * s * s;
 }
 
+/// The wave field: a fixed list of Airy components over a sea of given level, depth, density.
+/// Immutable; safe to read from several threads.
 class AiryWaveField final : public plugin::WaveField {
  public:
   AiryWaveField(std::vector<Component> components, double level, double depth, double density, double gravity);
