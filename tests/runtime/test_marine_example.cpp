@@ -130,7 +130,8 @@ TEST(MooredBargeExample, RidesTheWavesOnItsLines) {
   o.record_interval = 0.5;
   const fs::path out = scn::test::scratch("example_moored_barge_waves");
   o.output_dir = out.string();
-  sim.run(o);
+  const runtime::RunResult r = sim.run(o);
+  ASSERT_TRUE(r.ok) << r.error;
   auto c = columns(out / "timeseries.csv");
   for (const char* k : {"Barge.x", "Barge.z", "M1.fairlead_tension", "M3.fairlead_tension"})
     ASSERT_FALSE(c[k].empty()) << "no column " << k;
