@@ -144,6 +144,7 @@ class Resolver {
   bool capacity(int file, const ast::Property& p, const std::string& key, const std::vector<plugin::SettingSpec>& table,
                 const Scope& scope, Capacities& out);
   void check_lift_references();
+  void lift_window(int file, const ast::Block& c);
   void env_block(int file, const ast::EnvBlock& b);
   void wave_model(int file, const ast::ModelSetting& m, env::WaveSpec& out);
   void wind_model(int file, const ast::ModelSetting& m, env::WindSpec& out);
@@ -1582,8 +1583,15 @@ void Resolver::lift_block(int file, const ast::Block& b, const Scope& scope) {
     const auto* nb = boost::get<x3::forward_ast<ast::Block>>(&item);
     if (!nb) continue;
     const ast::Block& c = nb->get();
+    if (c.kind.name == "window") {
+      lift_window(file, c);
+      continue;
+    }
     if (c.kind.name != "clearance") {
-      diags_.error("L02", loc(file, c.kind), "unknown block '" + c.kind.name + "' in lift", "did you mean 'clearance'?");
+      const std::string near = nearest_name(c.kind.name, {"clearance", "window"});
+      diags_.error("L02", loc(file, c.kind), "unknown block '" + c.kind.name + "' in lift",
+                   "a lift holds 'clearance A B { ... }' and 'window CHECK { ... }' blocks" +
+                       (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
       continue;
     }
     if (c.names.size() != 2) {
@@ -1604,6 +1612,74 @@ void Resolver::lift_block(int file, const ast::Block& b, const Scope& scope) {
                });
     lift.clearances.push_back(std::move(cl));
   }
+}
+
+// window tilt share { except = [D1, D2] }: when the named checks are judged (the keys and
+// settings of scn/plugin/capacities.hpp); the actions are checked with the scenario's names.
+void Resolver::lift_window(int file, const ast::Block& c) {
+  CheckWindow w;
+  w.loc = loc(file, c.kind);
+  std::vector<std::string> keys;
+  for (const auto& k : plugin::lift_check_keys()) keys.push_back(k.key);
+  auto key_list = [&] {
+    std::string t;
+    for (const auto& k : keys) t += (t.empty() ? "" : ", ") + k;
+    return t;
+  };
+  if (c.names.empty()) {
+    diags_.error("L01", w.loc, "a window names the checks it restricts: window tilt { except = [A1, A2] }",
+                 "the checks: " + key_list());
+    return;
+  }
+  bool ok = true;
+  for (const auto& n : c.names) {
+    if (std::find(keys.begin(), keys.end(), n.name) == keys.end()) {
+      const std::string near = nearest_name(n.name, keys);
+      diags_.error("L02", loc(file, n), "unknown check '" + n.name + "' in a window",
+                   (near.empty() ? std::string() : "did you mean '" + near + "'? ") + "the checks: " + key_list());
+      ok = false;
+      continue;
+    }
+    for (const CheckWindow& other : doc_.model.lift.windows)
+      if (std::find(other.checks.begin(), other.checks.end(), n.name) != other.checks.end()) {
+        diags_.error("L03", loc(file, n), "a second window for the check '" + n.name + "' (the first is at " + where(other.loc) + ")",
+                     "give one window per check, listing every action in it");
+        ok = false;
+      }
+    w.checks.push_back(n.name);
+  }
+  int given = 0;
+  std::vector<std::string> settings;
+  for (const auto& spec : plugin::window_settings()) settings.push_back(spec.name);
+  properties(diags_, file, c, settings, "window", [&](const std::string& key, const ast::Property& p) {
+    ++given;
+    w.during = key == "during";
+    // One action (`except = D1`) or a list (`except = [D1, D2]`).
+    std::vector<const ast::Expr*> items;
+    const auto* vec = p.value.rest.empty() ? boost::get<x3::forward_ast<ast::Vector>>(&p.value.first) : nullptr;
+    if (vec != nullptr && vec->get().unit.empty()) {
+      for (const auto& e : vec->get().items) items.push_back(&e);
+    } else {
+      items.push_back(&p.value);
+    }
+    for (const ast::Expr* e : items) {
+      const auto* r = e->rest.empty() ? boost::get<ast::Ref>(&e->first) : nullptr;
+      if (r == nullptr || !r->tail.empty()) {
+        diags_.error("L08", loc(file, *e), "'" + key + "' lists actions: " + key + " = [A1, A2]");
+        ok = false;
+        continue;
+      }
+      w.actions.push_back(r->head);
+      w.action_locs.push_back(loc(file, *r));
+    }
+  });
+  if (given != 1) {
+    diags_.error(given == 0 ? "L04" : "L03", w.loc,
+                 given == 0 ? "a window needs 'during = [...]' or 'except = [...]'" : "a window takes 'during' or 'except', not both",
+                 "during: the checks are judged only while those actions are under way; except: all the time but then");
+    ok = false;
+  }
+  if (ok) doc_.model.lift.windows.push_back(std::move(w));
 }
 
 // The lift's load and clearance bodies, once every name is known.
@@ -2345,6 +2421,16 @@ void Resolver::resolve() {
         for (const auto& a : doc_.scenario.actions) acts.push_back(a.id);
         const std::string near = nearest_name(g.interrupts[i], acts);
         diags_.error("L02", g.interrupt_locs[i], "undefined action '" + g.interrupts[i] + "' in the interrupts of guard '" + g.id + "'",
+                     near.empty() ? "" : "did you mean '" + near + "'?");
+      }
+  // The actions of the lift's windows.
+  for (const CheckWindow& w : doc_.model.lift.windows)
+    for (std::size_t i = 0; i < w.actions.size(); ++i)
+      if (!action_ids.count(w.actions[i])) {
+        std::vector<std::string> acts;
+        for (const auto& a : doc_.scenario.actions) acts.push_back(a.id);
+        const std::string near = nearest_name(w.actions[i], acts);
+        diags_.error("L02", w.action_locs[i], "undefined action '" + w.actions[i] + "' in the window of " + w.checks.front(),
                      near.empty() ? "" : "did you mean '" + near + "'?");
       }
 }

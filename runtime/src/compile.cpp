@@ -212,6 +212,7 @@ void Compiler::lift_plan() {
   spec_.lift.settings = settings(l.settings);
   spec_.lift.origin = where(l.loc);
   for (const dsl::Clearance& c : l.clearances) spec_.lift.clearances.push_back({c.a, c.b, settings(c.settings), where(c.loc)});
+  for (const dsl::CheckWindow& w : l.windows) spec_.lift.windows.push_back({w.checks, w.during, w.actions, where(w.loc)});
 }
 
 void Compiler::modules() {

@@ -127,11 +127,22 @@ struct Clearance {
   SourceLoc loc;
 };
 
+// When checks are judged (`window tilt share { except = [D1, D2] }` in `lift`): the keys of
+// scn/plugin/capacities.hpp lift_check_keys(), and the actions of window_settings().
+struct CheckWindow {
+  std::vector<std::string> checks;   // keys: tilt, share, ...
+  bool during = true;                // during: judged while one of `actions` is under way; else except then
+  std::vector<std::string> actions;  // action ids
+  std::vector<SourceLoc> action_locs;
+  SourceLoc loc;
+};
+
 // The lift plan (`lift { class = offshore  DAF = 1.2  load = Block ... }`), at most one.
 struct Lift {
   bool present = false;
   std::vector<Setting> settings;  // scn/plugin/capacities.hpp lift_settings()
   std::vector<Clearance> clearances;
+  std::vector<CheckWindow> windows;
   SourceLoc loc;
   SourceLoc load_loc;
 };

@@ -144,11 +144,22 @@ struct ClearanceSpec {
   Origin origin;
 };
 
+/// When checks are judged (scn/plugin/capacities.hpp window_settings()): the check keys
+/// (lift_check_keys()), judged while (`during`) or except while one of the actions (ids of
+/// RunSpec::actions) is under way, from its trigger to its end.
+struct CheckWindowSpec {
+  std::vector<std::string> checks;
+  bool during = true;
+  std::vector<std::string> actions;
+  Origin origin;
+};
+
 /// The lift plan: class, design DAF, load, limits (scn/plugin/capacities.hpp lift_settings()).
 struct LiftSpec {
   bool present = false;
   SettingsSpec settings;
   std::vector<ClearanceSpec> clearances;
+  std::vector<CheckWindowSpec> windows;
   Origin origin;
 };
 

@@ -8,7 +8,8 @@
 //   wire  { share = 0.6 }                   planned fraction of the load's weight on this hoist
 //   body  { SWL = 500 tf }                  hook: Σ tension of the wires ending (`to`) on it ≤ SWL
 //   lift  { class  DAF  load  rigging  tilt_limit  slack_fraction  share_tolerance
-//           clearance A B { min } }
+//           clearance A B { min }
+//           window CHECK... { during = [A1, A2] | except = [A1, A2] } }
 //
 // Values are SI (N, kg, rad, m); fractions are dimensionless.
 #include <string>
@@ -56,6 +57,43 @@ inline const std::vector<SettingSpec>& lift_settings() {
 inline const std::vector<SettingSpec>& clearance_settings() {
   static const std::vector<SettingSpec> t = {
       quantity("min", dim::length).min(0).default_value(0).describe("the smallest distance allowed between the two shapes"),
+  };
+  return t;
+}
+
+/// A check a `window` can restrict, by the key a script writes, with the verdict's check
+/// names it covers (scn/runtime/verdict.hpp).
+struct LiftCheckKey {
+  std::string key;
+  std::vector<std::string> checks;
+  std::string description;
+};
+
+/// The checks whose judging a `window` restricts (`window tilt share { except = [D1, D2] }`).
+/// The static hook load × DAF is judged from the plan, not over the run: it has no window.
+inline const std::vector<LiftCheckKey>& lift_check_keys() {
+  static const std::vector<LiftCheckKey> t = {
+      {"hook_load", {"dynamic hook load"}, "the hook load against SWL"},
+      {"DAF", {"DAF"}, "the achieved DAF against the design DAF"},
+      {"share", {"load share"}, "each hoist's share of the total hook load against its planned share"},
+      {"tilt", {"block tilt"}, "the load's tilt against tilt_limit"},
+      {"sling_load", {"sling load"}, "each sling's tension against MBL / safety_factor"},
+      {"slack_sling", {"slack sling"}, "each sling's minimum tension against slack_fraction of its static tension"},
+      {"clearance", {"clearance"}, "the distance between the shapes of two bodies against its min"},
+      {"effort", {"joint effort", "winch line pull"}, "drive efforts against their capacities"},
+  };
+  return t;
+}
+
+/// When the checks a window names are judged (`window tilt { except = [D1, D2] }` inside
+/// `lift`, one window per check). Each setting is a list of actions, `[A1, A2]` (or one
+/// action, `A1`); an action is under way from the moment its trigger fires — its `interval`
+/// included, so the pause before a phase belongs to that phase — until it ends (done or
+/// interrupted). Give one of the two.
+inline const std::vector<SettingSpec>& window_settings() {
+  static const std::vector<SettingSpec> t = {
+      reference("during").describe("the checks are judged only while one of these actions is under way"),
+      reference("except").describe("the checks are judged except while one of these actions is under way"),
   };
   return t;
 }
