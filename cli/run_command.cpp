@@ -47,7 +47,7 @@ void print_verdict(const runtime::Verdict& v, std::ostream& out) {
       out << "    " << std::left << std::setw(24) << c.name << std::setw(16) << c.subject << std::right
           << std::setprecision(6) << std::setw(13) << c.value << std::setw(13) << c.limit << "  " << std::left
           << std::setw(5) << c.unit << std::right << std::setw(9) << margin.str() << std::setw(14)
-          << seconds_text(c.time_of_worst) << "  " << c.status << "\n";
+          << seconds_text(c.time_of_worst) << "  " << c.status << (c.window.empty() ? "" : "  (" + c.window + ")") << "\n";
     }
   }
   for (const auto& w : v.warnings)

@@ -145,6 +145,7 @@ RunResult Simulation::run(const RunOptions& o) {
   io::EventLog events(dir);
   std::vector<scenario::ActorPhase> phases(spec_.actions.size(), scenario::ActorPhase::kReady);
   VerdictObserver verdict(spec_, host.plant());
+  verdict.watch_actions(&phases);  // the lift's windows: which actions are under way
   host.set_log_hook([&](const std::string& what, const std::string& who, double t, const std::string& detail) {
     events.write(event_json(what, who, t, detail));
     if (what == "guard fired") verdict.guard_fired(who, t);

@@ -45,7 +45,7 @@ struct VerdictObserver::State {
     bool body = false;
     double swl = kInf, share = kNaN(), shl = 0;
     std::vector<const mbd::Wire*> wires;  // a wire: itself; a hook: the wires ending on it
-    Extreme load, share_of;
+    Extreme load, daf_load, share_of;
     double now = 0;
   };
   static double kNaN() { return std::nan(""); }
@@ -73,8 +73,12 @@ struct VerdictObserver::State {
   struct BodyWatch {
     std::string name;
     mbd::BodyRef body;
-    double speed = 0;
+    double mass = 0;
+    mbd::Vec3 com = mbd::Vec3::Zero();
+    mbd::Mat3 inertia = mbd::Mat3::Zero();  // about the centre of mass, user axes
+    double speed = 0, energy = 0, kinetic = 0;  // the last committed instant; energies per kg
     double jump_time = -1, jump_dv = 0, jump_dt = 0;
+    double energy_jump_time = -1, energy_jump = 0, energy_jump_dt = 0, energy_jump_bound = 0;
   };
   std::vector<BodyWatch> bodies;
 
@@ -102,7 +106,29 @@ struct VerdictObserver::State {
   bool daf_given = false, daf_below_table = false;
   double tilt_limit = 0, slack_fraction = 0.1, share_tolerance = 0.05;
   Extreme tilt;
-  std::vector<const mbd::ForceElement*> contacts;  // contact modules on the load
+  // The modules that can carry the load (support, contact) and the observable that says so.
+  struct Carrier {
+    const mbd::ForceElement* element;
+    std::string observable;  // in_contact (1 while carrying) or contact_force (> 0 while carrying)
+  };
+  std::vector<Carrier> contacts;
+
+  // The lift's windows: when the checks they name are judged.
+  struct Window {
+    bool during = true;
+    std::vector<std::size_t> actions;  // indices of RunSpec::actions
+  };
+  std::vector<Window> windows;
+  std::vector<std::string> window_text;  // per window: "during A, B" / "except A, B"
+  // The window of each check key (scn/plugin/capacities.hpp lift_check_keys()), −1: always.
+  int window_of(const std::string& key) const {
+    for (std::size_t i = 0; i < spec.lift.windows.size(); ++i)
+      for (const auto& k : spec.lift.windows[i].checks)
+        if (k == key) return static_cast<int>(i);
+    return -1;
+  }
+  int w_hook = -1, w_daf = -1, w_share = -1, w_tilt = -1, w_sling = -1, w_slack = -1, w_gap = -1, w_effort = -1;
+  const std::vector<scenario::ActorPhase>* phases = nullptr;
 
   std::vector<VerdictWarning> guards;
   double last_t = -1;
@@ -114,10 +140,11 @@ struct VerdictObserver::State {
     double t = -1;
     bool valid = false, hanging = true;
     double tilt = 0;
-    std::vector<double> hooks, slings, gaps, speeds, efforts;
-    std::vector<char> slack;
+    std::vector<double> hooks, slings, gaps, speeds, energies, kinetic, efforts;
+    std::vector<char> slack, open;  // open: per window, whether its checks are judged now
   };
   Snapshot pending, next;
+  static bool open(const Snapshot& x, int window) { return window < 0 || x.open[static_cast<std::size_t>(window)] != 0; }
   void sample(double t, Snapshot& out) const;
   void commit(const Snapshot& x);
 
@@ -150,9 +177,11 @@ struct VerdictObserver::State {
         if (b.name == name) return b.mass;
     return 0.0;
   }
+  // The load hangs while none of the modules that can carry it does: from lift-off (or t = 0
+  // for a load the statics hang) to set-down.
   bool hanging() const {
-    for (const mbd::ForceElement* e : contacts)
-      if (const auto f = plugin::observable(*e, "contact_force"); f && *f > 0) return false;
+    for (const Carrier& c : contacts)
+      if (const auto f = plugin::observable(*c.element, c.observable); f && *f > 0) return false;
     return true;
   }
   static double hook(const Hoist& h) {
