@@ -459,6 +459,37 @@ std::string csv_field(const std::string& s) {
 
 std::string csv_number(const json& j) { return j.is_number() ? number_text(j.get<double>()) : ""; }
 
+// A check of the verdict as the aggregate keeps it: name, subject, worst value, limit, unit,
+// margin and the time of the worst value (from summary.json's verdict.checks[]).
+json check_brief(const json& c) {
+  json b;
+  auto text = [&](const char* k) { return c.contains(k) && c[k].is_string() ? c[k] : json(""); };
+  auto number = [&](const char* k) {
+    const json* n = c.contains(k) ? number_in(c[k]) : nullptr;
+    return n ? *n : json(nullptr);
+  };
+  b["name"] = text("name");
+  b["subject"] = text("subject");
+  b["value"] = number("value");
+  b["limit"] = number("limit");
+  b["unit"] = text("unit");
+  b["margin"] = number("margin");
+  b["time_of_worst"] = number("time_of_worst");
+  if (c.contains("window") && c["window"].is_string()) b["window"] = c["window"];
+  return b;
+}
+
+// "dynamic hook load GC1.hoist_u1: 3.1e+06 N against 2.94e+06 N (margin -5.4 %) at t = 812 s"
+std::string check_text(const json& b) {
+  std::string unit = b["unit"].get<std::string>();
+  unit = unit.empty() || unit == "1" ? "" : " " + unit;
+  std::string s = b["name"].get<std::string>() + " " + b["subject"].get<std::string>() + ": " + csv_number(b["value"]) + unit +
+                  " against " + csv_number(b["limit"]) + unit;
+  if (b["margin"].is_number()) s += " (margin " + number_text(std::round(1000 * b["margin"].get<double>()) / 10) + " %)";
+  if (b["time_of_worst"].is_number()) s += " at t = " + number_text(b["time_of_worst"].get<double>()) + " s";
+  return s;
+}
+
 }  // namespace
 
 std::string write_aggregate(const std::string& dir, const std::vector<Case>& cases,
@@ -489,7 +520,7 @@ std::string write_aggregate(const std::string& dir, const std::vector<Case>& cas
     if (!summary.is_object()) summary = json::object();
     row["end_reason"] = summary.contains("end_reason") && summary["end_reason"].is_string() ? summary["end_reason"] : json("");
     // Verdict: "pass"/"fail", a bool, or an object with a result and a margin.
-    json verdict = nullptr, margin = nullptr, tilt = nullptr;
+    json verdict = nullptr, margin = nullptr, tilt = nullptr, failing = json::array(), worst = nullptr;
     if (summary.contains("verdict")) {
       const json& v = summary["verdict"];
       auto from = [&](const json& x) {
@@ -513,6 +544,15 @@ std::string write_aggregate(const std::string& dir, const std::vector<Case>& cas
                 margin = *m;
         if (v.contains("max_tilt"))
           if (const json* t = number_in(v["max_tilt"])) tilt = *t;
+        // The checks that failed and the tightest one, with their worst values.
+        if (v.contains("checks") && v["checks"].is_array())
+          for (const auto& check : v["checks"]) {
+            if (!check.is_object()) continue;
+            const json b = check_brief(check);
+            if (check.contains("status") && check["status"] == "FAIL") failing.push_back(b);
+            if (b["margin"].is_number() && (worst.is_null() || b["margin"].get<double>() < worst["margin"].get<double>()))
+              worst = b;
+          }
       }
     }
     if (summary.contains("max_tilt"))
@@ -523,6 +563,8 @@ std::string write_aggregate(const std::string& dir, const std::vector<Case>& cas
           if (const json* t = number_in(b["max_tilt"]); t && (tilt.is_null() || t->get<double>() > tilt.get<double>())) tilt = *t;
     row["verdict"] = verdict;
     row["margin"] = margin;
+    row["failing_checks"] = failing;
+    row["worst_check"] = worst;
     row["max_tilt"] = tilt;
     json tension = json::object();
     json overall = nullptr;
@@ -559,7 +601,7 @@ std::string write_aggregate(const std::string& dir, const std::vector<Case>& cas
   for (const auto& p : param_names) csv << "," << csv_field(p) << "," << csv_field(p + " [SI]");
   csv << ",status,exit_status,end_reason,verdict,margin,max_tilt";
   for (const auto& w : wires) csv << "," << csv_field("max_tension " + w + " [N]");
-  csv << ",reason\n";
+  csv << ",failing_checks,worst_check,reason\n";
   for (const auto& r : rows) {
     csv << r["id"].get<std::string>();
     for (const auto& p : param_names)
@@ -570,6 +612,10 @@ std::string write_aggregate(const std::string& dir, const std::vector<Case>& cas
         << (r["verdict"].is_string() ? csv_field(r["verdict"].get<std::string>()) : "") << "," << csv_number(r["margin"])
         << "," << csv_number(r["max_tilt"]);
     for (const auto& w : wires) csv << "," << (r["max_tension"].contains(w) ? csv_number(r["max_tension"][w]) : "");
+    std::string failing;
+    for (const auto& b : r["failing_checks"]) failing += (failing.empty() ? "" : "; ") + check_text(b);
+    csv << "," << (failing.empty() ? "" : csv_field(failing)) << ","
+        << (r["worst_check"].is_null() ? "" : csv_field(check_text(r["worst_check"])));
     csv << "," << csv_field(r["reason"].is_string() ? r["reason"].get<std::string>() : "") << "\n";
   }
 
@@ -626,6 +672,17 @@ std::string write_aggregate(const std::string& dir, const std::vector<Case>& cas
       out << "  case " << describe(r) << ": " << r["status"].get<std::string>() << ": " << r["reason"].get<std::string>()
           << "\n";
   if (listed > 10) out << "  … and " << listed - 10 << " more failed runs (sweep.csv)\n";
+  // The cases that ran and failed their verdict: which checks, and their worst values.
+  std::size_t verdicts = 0;
+  for (const auto& r : rows) {
+    if (r["status"] != "ok" || r["verdict"] != json("fail") || ++verdicts > 10) continue;
+    out << "  case " << describe(r) << ": verdict fail";
+    const json& f = r["failing_checks"];
+    for (std::size_t k = 0; k < f.size() && k < 3; ++k) out << (k == 0 ? ": " : "; ") << check_text(f[k]);
+    if (f.size() > 3) out << "; and " << f.size() - 3 << " more checks";
+    out << "\n";
+  }
+  if (verdicts > 10) out << "  … and " << verdicts - 10 << " more cases that failed their verdict (sweep.csv)\n";
   out << "  results in " << dir << "/ (sweep.csv, sweep.json, cases/<id>/)\n";
   return out.str();
 }

@@ -317,6 +317,12 @@ TEST(ReportSweep, OperabilityCellsGatherTheOtherParameters) {
                 sweep_case("0003", "40 t", "3 m/min", "1", true, 0.30, 4.5e5), sweep_case("0004", "40 t", "3 m/min", "2", true, 0.35, 4.4e5),
                 sweep_case("0005", "60 t", "1 m/min", "1", true, 0.20, 6e5), sweep_case("0006", "60 t", "1 m/min", "2", nullptr, 0.25, 6e5),
                 sweep_case("0007", "60 t", "3 m/min", "1", false, -0.05, 7e5), sweep_case("0008", "60 t", "3 m/min", "2", true, 0.10, 6.8e5)};
+  // Case 0007 failed its verdict on the hook load: the cell names the check, the case's row
+  // its worst value against the limit and when.
+  const Json hook = {{"name", "dynamic hook load"}, {"subject", "W1"}, {"value", 7e5}, {"limit", 6.5e5}, {"unit", "N"},
+                     {"margin", -0.05}, {"time_of_worst", 12.5}};
+  s["cases"][6]["failing_checks"] = Json::array({hook});
+  s["cases"][6]["worst_check"] = hook;
   scn::report::SweepPageOptions o;
   const std::string page = scn::report::sweep_page_html(s, o);
   // Rows in the order of values.mass, cells in the order of values.rate.
@@ -328,7 +334,12 @@ TEST(ReportSweep, OperabilityCellsGatherTheOtherParameters) {
   EXPECT_NE(r40.find("title=\"cases 0001 0002\">pass<br><small>margin 40 %"), std::string::npos) << r40;
   EXPECT_NE(r40.find("title=\"cases 0003 0004\">pass<br><small>margin 30 %"), std::string::npos) << r40;
   EXPECT_NE(r60.find("class=\"open\""), std::string::npos) << r60;  // 0006 not complete
-  EXPECT_NE(r60.find("class=\"fail\" title=\"cases 0007 0008\">fail<br><small>margin -5 %"), std::string::npos) << r60;
+  EXPECT_NE(r60.find("class=\"fail\" title=\"cases 0007 0008\">fail<br><small>dynamic hook load</small><br><small>margin -5 %"),
+            std::string::npos) << r60;
+  const auto row7 = page.find("<tr><td class=\"fail\">0007</td>");
+  ASSERT_NE(row7, std::string::npos);
+  const std::string c7 = page.substr(row7, page.find("</tr>", row7) - row7);
+  EXPECT_NE(c7.find("<td>dynamic hook load W1: 700000 N against 650000 N at t = 12.5 s</td>"), std::string::npos) << c7;
   EXPECT_NE(page.find("maximum tension of W1 (8 cases)"), std::string::npos);
   EXPECT_EQ(page.find("<script"), std::string::npos);  // static: nothing to run, nothing to fetch
 

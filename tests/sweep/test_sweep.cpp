@@ -242,16 +242,24 @@ TEST_F(SweepLib, SweepFileGivesTheSameCasesAsOptions) {
 // The aggregate reads summary.json fields by name and tolerates the forms the summary may take:
 // max_tension as a number or {"value"}, a verdict string or object with a margin, max tilt.
 TEST_F(SweepLib, AggregateReadsFiguresByName) {
-  std::vector<Case> cases(3);
+  std::vector<Case> cases(4);
   const char* summaries[] = {
       R"({"end_reason": "stop condition met", "ok": true, "wires": [{"name": "W1", "max_tension": 2000.0},
           {"name": "W2", "max_tension": {"value": 3000.0, "time": 1.5}}], "verdict": {"result": "pass", "margin": 0.25},
           "max_tilt": 0.01})",
       R"({"end_reason": "stop condition met", "ok": true, "wires": [{"name": "W1", "max_tension": 5000.0}],
           "verdict": "fail", "bodies": [{"name": "B", "max_tilt": 0.2}, {"name": "C", "max_tilt": 0.3}]})",
+      R"({"end_reason": "stop condition met", "ok": true, "wires": [{"name": "W1", "max_tension": 7000.0}],
+          "verdict": {"status": "FAIL", "checks": [
+            {"name": "dynamic hook load", "subject": "W1", "value": 7000.0, "limit": 6000.0, "unit": "N",
+             "margin": -0.16666666666666666, "time_of_worst": 12.5, "status": "FAIL"},
+            {"name": "load share", "subject": "W1", "value": 0.5, "limit": 0.55, "unit": "1",
+             "margin": 0.0909, "time_of_worst": 3.0, "status": "PASS"},
+            {"name": "block tilt", "subject": "B", "value": 4.0, "limit": 3.0, "unit": "deg",
+             "margin": -0.3333333333333333, "time_of_worst": 20.0, "status": "FAIL", "window": "except during T1"}]}})",
       R"({"end_reason": "run failed", "ok": false, "error": "t = 1 s: NaN", "wires": []})"};
-  const char* status[] = {"ok", "ok", "failed"};
-  for (int k = 0; k < 3; ++k) {
+  const char* status[] = {"ok", "ok", "ok", "failed"};
+  for (int k = 0; k < 4; ++k) {
     cases[k].id = "000" + std::to_string(k + 1);
     cases[k].params = {{"mass", std::to_string(k + 1) + " t"}};
     cases[k].si = {{"mass", 1000.0 * (k + 1)}};
@@ -259,10 +267,10 @@ TEST_F(SweepLib, AggregateReadsFiguresByName) {
     std::filesystem::create_directories(c);
     write(c + "/summary.json", summaries[k]);
     write(c + "/case.json", std::string(R"({"id": ")") + cases[k].id + R"(", "status": ")" + status[k] +
-                                R"(", "exit_status": )" + (k == 2 ? "1" : "0") + R"(, "reason": ")" +
-                                (k == 2 ? "t = 1 s: NaN" : "") + "\"}");
+                                R"(", "exit_status": )" + (k == 3 ? "1" : k == 2 ? "3" : "0") + R"(, "reason": ")" +
+                                (k == 3 ? "t = 1 s: NaN" : "") + "\"}");
   }
-  cases.push_back({"0004", {{"mass", "4 t"}}, {{"mass", 4000.0}}});  // never ran
+  cases.push_back({"0005", {{"mass", "5 t"}}, {{"mass", 5000.0}}});  // never ran
   const std::string text = write_aggregate(dir + "/agg", cases, {"mass"});
   const auto j = nlohmann::json::parse(test::read(dir + "/agg/sweep.json"));
   EXPECT_EQ(j["cases"][0]["max_tension"]["W2"], 3000.0);
@@ -274,21 +282,44 @@ TEST_F(SweepLib, AggregateReadsFiguresByName) {
   EXPECT_EQ(j["cases"][1]["verdict"], "fail");
   EXPECT_EQ(j["cases"][1]["max_tilt"], 0.3);
   EXPECT_EQ(j["cases"][1]["passed"], false);
-  EXPECT_EQ(j["cases"][2]["status"], "failed");
-  EXPECT_EQ(j["cases"][2]["reason"], "t = 1 s: NaN");
-  EXPECT_EQ(j["cases"][3]["status"], "incomplete");
-  EXPECT_TRUE(j["cases"][3]["passed"].is_null());
+  // The verdict's failing checks with their worst values, and the tightest check.
+  const auto& f = j["cases"][2]["failing_checks"];
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0]["name"], "dynamic hook load");
+  EXPECT_EQ(f[0]["subject"], "W1");
+  EXPECT_EQ(f[0]["value"], 7000.0);
+  EXPECT_EQ(f[0]["limit"], 6000.0);
+  EXPECT_EQ(f[0]["time_of_worst"], 12.5);
+  EXPECT_EQ(f[1]["name"], "block tilt");
+  EXPECT_EQ(f[1]["window"], "except during T1");
+  EXPECT_EQ(j["cases"][2]["worst_check"]["name"], "block tilt");
+  EXPECT_EQ(j["cases"][2]["verdict"], "fail");
+  EXPECT_TRUE(j["cases"][0]["failing_checks"].empty());
+  EXPECT_TRUE(j["cases"][0]["worst_check"].is_null());
+  EXPECT_EQ(j["cases"][3]["status"], "failed");
+  EXPECT_EQ(j["cases"][3]["reason"], "t = 1 s: NaN");
+  EXPECT_EQ(j["cases"][4]["status"], "incomplete");
+  EXPECT_TRUE(j["cases"][4]["passed"].is_null());
   EXPECT_EQ(j["counts"]["passed"], 1);
-  EXPECT_EQ(j["counts"]["verdict_fail"], 1);
+  EXPECT_EQ(j["counts"]["verdict_fail"], 2);
   EXPECT_EQ(j["counts"]["incomplete"], 1);
   EXPECT_EQ(j["wires"], nlohmann::json::parse(R"(["W1", "W2"])"));
-  EXPECT_NE(text.find("4 cases: 1 passed, 1 failed their verdict, 1 runs failed, 1 not complete"), std::string::npos) << text;
-  EXPECT_NE(text.find("worst max tension: 5 kN in case 0002"), std::string::npos) << text;
-  EXPECT_NE(text.find("smallest verdict margin: 0.25 in case 0001"), std::string::npos) << text;
+  EXPECT_NE(text.find("5 cases: 1 passed, 2 failed their verdict, 1 runs failed, 1 not complete"), std::string::npos) << text;
+  EXPECT_NE(text.find("worst max tension: 7 kN in case 0003"), std::string::npos) << text;
+  EXPECT_NE(text.find("case 0003 (mass = 3 t): verdict fail: dynamic hook load W1: 7000 N against 6000 N (margin -16.7 %) "
+                      "at t = 12.5 s; block tilt B: 4 deg against 3 deg (margin -33.3 %) at t = 20 s\n"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("case 0002 (mass = 2 t): verdict fail\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("smallest verdict margin: -0.333"), std::string::npos) << text;
+  EXPECT_NE(text.find(" in case 0003 (mass = 3 t)\n"), std::string::npos) << text;
   const std::string csv = test::read(dir + "/agg/sweep.csv");
-  EXPECT_NE(csv.find("id,mass,mass [SI],status,exit_status,end_reason,verdict,margin,max_tilt,max_tension W1 [N],max_tension W2 [N],reason\n"),
+  EXPECT_NE(csv.find("id,mass,mass [SI],status,exit_status,end_reason,verdict,margin,max_tilt,max_tension W1 [N],"
+                      "max_tension W2 [N],failing_checks,worst_check,reason\n"),
             std::string::npos) << csv;
-  EXPECT_NE(csv.find("0002,2 t,2000,ok,0,stop condition met,fail,,0.3,5000,,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("0002,2 t,2000,ok,0,stop condition met,fail,,0.3,5000,,,,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",dynamic hook load W1: 7000 N against 6000 N (margin -16.7 %) at t = 12.5 s; block tilt B: 4 deg "
+                      "against 3 deg (margin -33.3 %) at t = 20 s,block tilt B: 4 deg against 3 deg (margin -33.3 %) at t = 20 s,"),
+            std::string::npos) << csv;
 }
 
 }  // namespace

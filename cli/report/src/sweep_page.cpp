@@ -53,6 +53,18 @@ const Json& member(const Json& o, const char* key) {
   return o.is_object() && o.contains(key) ? o[key] : null_json;
 }
 
+// A verdict check as the aggregate keeps it (sweep.json cases[].failing_checks[]): "block tilt
+// Block: 4.1 deg against 3 deg at t = 812 s".
+std::string check_text(const Json& c) {
+  std::string unit = text_of(member(c, "unit"));
+  unit = unit.empty() || unit == "1" ? "" : " " + unit;
+  std::string s = text_of(member(c, "name")) + " " + text_of(member(c, "subject")) + ": " + text_of(member(c, "value")) + unit +
+                  " against " + text_of(member(c, "limit")) + unit;
+  if (const Json& t = member(c, "time_of_worst"); t.is_number()) s += " at t = " + num(t.get<double>(), 6) + " s";
+  if (const Json& w = member(c, "window"); w.is_string()) s += " (" + w.get<std::string>() + ")";
+  return s;
+}
+
 std::vector<std::string> value_texts(const Json& sweep, const std::string& param) {
   std::vector<std::string> out;
   for (const Json& v : member(member(sweep, "values"), param.c_str())) {
@@ -69,8 +81,13 @@ struct Cell {
   double margin = std::numeric_limits<double>::quiet_NaN();
   double tension = std::numeric_limits<double>::quiet_NaN();
   std::string ids;
+  std::vector<std::string> checks;  // the names of the checks that failed in these cases
   void add(const Json& c) {
     ++cases;
+    for (const Json& f : member(c, "failing_checks")) {
+      const std::string n = text_of(member(f, "name"));
+      if (std::find(checks.begin(), checks.end(), n) == checks.end()) checks.push_back(n);
+    }
     const Json& p = member(c, "passed");
     if (p.is_null()) ++incomplete;
     else if (!p.get<bool>()) ++failed;
@@ -109,6 +126,11 @@ std::string operability_table(const Json& sweep, const std::string& p, const std
       const auto it = cells.find({a, b});
       const Cell cell = it == cells.end() ? Cell{} : it->second;
       h << "<td class=\"" << cell.state() << "\" title=\"cases " << escape(cell.ids) << "\">" << cell.state();
+      if (!cell.checks.empty()) {
+        std::string names;
+        for (const auto& n : cell.checks) names += (names.empty() ? "" : ", ") + n;
+        h << "<br><small>" << escape(names) << "</small>";
+      }
       if (!std::isnan(cell.margin)) h << "<br><small>margin " << num(100 * cell.margin, 3) << " %</small>";
       else if (!std::isnan(cell.tension)) h << "<br><small>" << force_text(cell.tension) << "</small>";
       if (cell.cases > 1) h << "<br><small>" << cell.cases << " cases</small>";
@@ -235,15 +257,20 @@ std::string sweep_page_html(const Json& sweep, const SweepPageOptions& o) {
 
   h << "<h2>Cases</h2>\n<table class=\"cases\"><thead><tr><th>id</th>";
   for (const auto& n : params) h << "<th>" << escape(n) << "</th>";
-  h << "<th>status</th><th>verdict</th><th>max tension</th><th>reason</th></tr></thead><tbody>\n";
+  h << "<th>status</th><th>verdict</th><th>failing checks (worst value)</th><th>tightest check</th><th>max tension</th>"
+       "<th>reason</th></tr></thead><tbody>\n";
   for (const Json& c : cases) {
     const Json& passed = member(c, "passed");
     h << "<tr><td class=\"" << (passed.is_null() ? "open" : passed.get<bool>() ? "pass" : "fail") << "\">"
       << escape(text_of(member(c, "id"))) << "</td>";
     for (const auto& n : params) h << "<td>" << escape(text_of(member(member(c, "params"), n.c_str()))) << "</td>";
     const Json& t = member(c, "max_tension_overall");
+    std::string failing;
+    for (const Json& f : member(c, "failing_checks")) failing += (failing.empty() ? "" : "<br>") + escape(check_text(f));
+    const Json& worst = member(c, "worst_check");
     h << "<td>" << escape(text_of(member(c, "status"))) << "</td><td>" << escape(text_of(member(c, "verdict")))
-      << "</td><td>" << (t.is_number() ? force_text(t.get<double>()) : "") << "</td><td>"
+      << "</td><td>" << failing << "</td><td>" << (worst.is_object() ? escape(check_text(worst)) : "") << "</td><td>"
+      << (t.is_number() ? force_text(t.get<double>()) : "") << "</td><td>"
       << escape(text_of(member(c, "reason"))) << "</td></tr>\n";
   }
   h << "</tbody></table>\n</body></html>\n";
