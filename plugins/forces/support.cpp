@@ -20,6 +20,10 @@
 // wholly beyond the plane there). Observables: `load` = Σ F_n,i (N), `in_contact` and
 // `on_support` = 1 while load > 0.
 // V = Σ ½·A_i·k″·δ_i² (J).
+// Cost: a body wholly beyond the plane's reach (its deepest point, from its box or cylinder
+// about its origin, not below the plane) costs O(1); in contact, the point velocities come
+// from the body's motion (v_i = v_o + ω × (p_i − o)) and the point forces are summed into one
+// wrench per body, so a point costs a few vector operations.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -111,23 +115,56 @@ class Support final : public mbd::ForceElement, public ObservableSource {
     return *best;
   }
 
-  // Adds the force of one face point pb (body frame, world position p) at depth δ, area A.
-  void contact(const mbd::World& w, const Frame& f, const Vec3& pb, const Vec3& p, double depth, double area,
-               mbd::ForceAccumulator& acc) {
-    mbd::Vec3 v = w.point_velocity(body_, pb);
-    if (!support_.is_ground()) {
-      const mbd::Mat3 R = w.body_rotation(support_);
-      v -= w.point_velocity(support_, R.transpose() * (p - w.body_position(support_)));
-    }
+  // A rigid body's motion: the velocity of its user-frame origin o and its angular velocity,
+  // from the velocities of o and of the tips of its axes, ω = ½ Σ_k a_k × (v(o + a_k) − v(o)).
+  struct Motion {
+    Vec3 o = Vec3::Zero(), v = Vec3::Zero(), omega = Vec3::Zero();
+    [[nodiscard]] Vec3 at(const Vec3& p) const { return v + omega.cross(p - o); }
+  };
+  static Motion motion(const mbd::World& w, mbd::BodyRef b, const mbd::Mat3& R) {
+    Motion m;
+    m.o = w.body_position(b);
+    m.v = w.point_velocity(b, Vec3::Zero());
+    for (int k = 0; k < 3; ++k) m.omega += R.col(k).cross(w.point_velocity(b, Vec3::Unit(k)) - m.v);
+    m.omega *= 0.5;
+    return m;
+  }
+
+  // The wrench of the point forces summed so far, about each body's origin (world axes).
+  struct Wrench {
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+  };
+
+  // Adds the force of one face point (world position p) at depth δ, area A.
+  void contact(const Frame& f, const Vec3& p, double depth, double area, const Motion& body, const Motion* support,
+               Wrench& on_body, Wrench& on_support) {
+    Vec3 v = body.at(p);
+    if (support != nullptr) v -= support->at(p);
     const double vn = v.dot(f.n);
     const double fn = area * std::max(0.0, p_.k * depth - p_.c * vn);
     if (fn == 0.0) return;
     const Vec3 vt = v - vn * f.n;
     const Vec3 F = fn * f.n - p_.mu * fn * vt / std::max(vt.norm(), p_.v_slip);
-    acc.add_force_at_body_point(body_, F, pb);
-    if (!support_.is_ground()) acc.add_force_at_world_point(support_, -F, p);
+    on_body.force += F;
+    on_body.torque += (p - body.o).cross(F);
+    if (support != nullptr) {
+      on_support.force -= F;
+      on_support.torque -= (p - support->o).cross(F);
+    }
     load_ += fn;
     energy_ += 0.5 * area * p_.k * depth * depth;
+  }
+
+  // The largest depth any point of the body's shape can have below the plane.
+  [[nodiscard]] double deepest(const Frame& f, const mbd::Mat3& Rb, const Vec3& ob) const {
+    const Vec3 n_b = Rb.transpose() * f.n;
+    double reach = 0.0;
+    if (shape_.disc) {
+      reach = shape_.radius * std::hypot(n_b.x(), n_b.y()) + shape_.half.z() * std::abs(n_b.z());
+    } else {
+      for (int k = 0; k < 3; ++k) reach += shape_.half[k] * std::abs(n_b[k]);
+    }
+    return (f.O - ob).dot(f.n) + reach;
   }
 
   void do_apply(const mbd::World& w, double, mbd::ForceAccumulator& acc) override {
@@ -136,16 +173,37 @@ class Support final : public mbd::ForceElement, public ObservableSource {
     const Frame f = plane(w);
     const mbd::Mat3 Rb = w.body_rotation(body_);
     const Vec3 ob = w.body_position(body_);
+    if (deepest(f, Rb, ob) <= 0.0) return;  // no point of the body reaches the plane
     const Vec3 n_b = Rb.transpose() * f.n;
     const Face& fc = face(n_b);
+    const Motion body = motion(w, body_, Rb);
+    Motion support_motion;
+    const Motion* support = nullptr;
+    if (!support_.is_ground()) {
+      support_motion = motion(w, support_, w.body_rotation(support_));
+      support = &support_motion;
+    }
+    Wrench on_body, on_support;
     if (!p_.pad) {
       for (const GridPoint& g : fc.grid) {
         const Vec3 p = ob + Rb * g.p;
         const double depth = (f.O - p).dot(f.n);
-        if (depth > 0.0 && depth < 2 * fc.half) contact(w, f, g.p, p, depth, g.area, acc);
+        if (depth > 0.0 && depth < 2 * fc.half) contact(f, p, depth, g.area, body, support, on_body, on_support);
       }
-      return;
+    } else {
+      apply_pad(f, Rb, ob, n_b, fc, body, support, on_body, on_support);
     }
+    if (load_ == 0.0) return;
+    acc.add_force_at_world_point(body_, on_body.force, ob);
+    acc.add_world_torque(body_, on_body.torque);
+    if (support != nullptr) {
+      acc.add_force_at_world_point(support_, on_support.force, support->o);
+      acc.add_world_torque(support_, on_support.torque);
+    }
+  }
+
+  void apply_pad(const Frame& f, const mbd::Mat3& Rb, const Vec3& ob, const Vec3& n_b, const Face& fc, const Motion& body,
+                 const Motion* support, Wrench& on_body, Wrench& on_support) {
     // Pad mode: the plane's normal through each pad point meets the face plane x·e = ±half.
     const double nd = fc.sign * n_b[fc.axis];  // < 0 for a face turned towards the plane
     if (nd > -1e-6) return;
@@ -156,7 +214,7 @@ class Support final : public mbd::ForceElement, public ObservableSource {
       if (t >= 0.0 || -t >= 2 * fc.half) continue;  // the face above the pad, or the whole body below it
       const Vec3 pb = sb + t * n_b;
       if (!shape_.inside(fc, pb)) continue;
-      contact(w, f, pb, s + t * f.n, -t, g.area, acc);
+      contact(f, s + t * f.n, -t, g.area, body, support, on_body, on_support);
     }
   }
   double do_potential_energy(const mbd::World&, double) const override { return energy_; }
