@@ -319,18 +319,27 @@ TEST(LiftsExamples, GoliathTurnoverSectionFiveTwo) {
   EXPECT_GT(std::abs(last[croll]), (180.0 - 2.0) * kPi / 180.0);
   EXPECT_NEAR(last[cz], 7.5, 0.05);
   // Fig. 21: while the block hangs still after the lift, each crane carries half of it
-  // (symmetry in x), loaders 1 (upper) and 3 (lower) of GC1 together; the split between its
-  // upper and lower lug is a quarter each by the lever rule, up to the roll direction, which
-  // the lugs on the line through the centre of gravity leave to the ropes' stretch (2 %).
-  const std::size_t cbl3 = s.col("BL3.grommet.tension");
+  // (symmetry in x), loaders 1, 2 (upper hook) and 3 (lower hook) of GC1 together. The split
+  // between the upper and the lower lug is a quarter each by the lever rule, up to the roll
+  // direction, which the lugs on the line through the centre of gravity leave to the ropes'
+  // stretch (2 %); loaders 1 and 2 share the upper hook's quarter equally by symmetry (their
+  // lugs are mirror images about the hook's plane; 0.5 %).
+  const std::size_t cbl2 = s.col("BL2.grommet.tension"), cbl3 = s.col("BL3.grommet.tension");
   int checked = 0;
   for (const auto& row : s.rows)
     if (row[ct] > lifted + 10 && row[ct] < lifted + 29) {
-      EXPECT_NEAR(row[cbl1] + row[cbl3], W / 2, 0.01 * W / 2) << "t = " << row[ct];
-      EXPECT_NEAR(row[cbl1], W / 4, 0.02 * W / 4) << "t = " << row[ct];
+      EXPECT_NEAR(row[cbl1] + row[cbl2] + row[cbl3], W / 2, 0.01 * W / 2) << "t = " << row[ct];
+      EXPECT_NEAR(row[cbl1] + row[cbl2], W / 4, 0.02 * W / 4) << "t = " << row[ct];
+      EXPECT_NEAR(row[cbl3], W / 4, 0.02 * W / 4) << "t = " << row[ct];
+      EXPECT_NEAR(row[cbl1], row[cbl2], 0.005 * W / 8) << "t = " << row[ct];
       ++checked;
     }
   EXPECT_GE(checked, 10);
+  // The two loaders of an upper hook share it equally whichever way up the block is: their
+  // lugs lie on the axis it turns about (2 % over the whole hanging phase, turnover included).
+  for (const auto& row : s.rows)
+    if (row[ct] > lifted && row[ct] < action(r, "S1").start)
+      EXPECT_NEAR(row[cbl1], row[cbl2], 0.02 * std::max(row[cbl1], row[cbl2]) + 1e3) << "t = " << row[ct];
   // No lifting wire goes slack from lift-off to the set-down, except the lower hoists and
   // their loaders in the designed transfer about 90° (from the end of the first half to the
   // end of the lead-out).
@@ -344,6 +353,37 @@ TEST(LiftsExamples, GoliathTurnoverSectionFiveTwo) {
         if (lower && row[ct] > half - 1 && row[ct] < led + 1) continue;
         EXPECT_EQ(row[c], 0.0) << crane + w << " slack at t = " << row[ct];
       }
+    }
+
+  // The lift plan's verdict passes: the hoists within their SWL, the grommets within MBL /
+  // safety factor, the shares and the DAF as planned and the tilt within 3 deg outside the
+  // turnover, the slings tight outside the designed transfer.
+  EXPECT_EQ(r.verdict.status, "PASS");
+  std::map<std::string, int> checks;
+  for (const auto& c : r.verdict.checks) {
+    ++checks[c.name];
+    EXPECT_EQ(c.status, "PASS") << c.name << " " << c.subject << ": " << c.value << " against " << c.limit;
+  }
+  EXPECT_EQ(checks["dynamic hook load"], 8);
+  EXPECT_EQ(checks["load share"], 8);
+  EXPECT_EQ(checks["DAF"], 8);
+  EXPECT_EQ(checks["sling load"], 6);
+  EXPECT_EQ(checks["slack sling"], 6);
+  EXPECT_EQ(checks["block tilt"], 1);
+  // Planned shares from the rig's weights (the file's comments): hook 25 t, loaders 22 t.
+  for (const auto& c : r.verdict.checks)
+    if (c.name == "static hook load x DAF") {
+      const bool upper = c.subject.find("hoist_u") != std::string::npos;
+      EXPECT_NEAR(c.value, (upper ? 134.5e3 : 123.5e3) * kG * 1.10, 1e-6 * W) << c.subject;
+    }
+  // The turnover is what the window excuses: the block did turn through 90 deg in it.
+  double max_tilt = 0;
+  for (const auto& row : s.rows) max_tilt = std::max(max_tilt, std::min(std::abs(row[croll]), kPi - std::abs(row[croll])));
+  EXPECT_GT(max_tilt, 80.0 * kPi / 180.0);
+  for (const auto& c : r.verdict.checks)
+    if (c.name == "block tilt") {
+      EXPECT_LT(c.value, 3.0);
+      EXPECT_NE(c.window.find("except during D1"), std::string::npos);
     }
 }
 
