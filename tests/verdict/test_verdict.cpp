@@ -299,6 +299,157 @@ TEST(Verdict, LoadShareSkewed) {
 }
 
 // ---------------------------------------------------------------------------------------
+// Load share over the hanging phase: a 40 t beam rests on a support; two wires at lugs
+// x = −4 m and 2 m from its centre of mass haul in together, lift it and, after a hold,
+// lower it back. Hanging, W1 carries 2/6 = 1/3 and W2 4/6 = 2/3 (the lever rule). On the
+// support, the wires stretch alike and share half and half, which is not the hanging plan:
+// the share is judged only from lift-off (the support carries nothing) to set-down.
+const char* kPickUp = R"(
+gravity = [0, 0, -9.80665] m/s^2
+integrator rk4 { step = 1 ms }
+body Girder { fixed = true  point p1 = [-4, 0, 12] m  point p2 = [2, 0, 12] m }
+body Beam { mass = 40 t  shape = box(10 m, 1 m, 1 m)  point l1 = [-4, 0, 0.5] m  point l2 = [2, 0, 0.5] m }
+init { Beam.position = [0, 0, 0.5] m }
+wire W1 { from = Girder.p1  to = Beam.l1  length = 11 m  EA = 500 MN  damping = 200 kN.s/m  SWL = 40 tf  share = SHARE1 }
+wire W2 { from = Girder.p2  to = Beam.l2  length = 11 m  EA = 500 MN  damping = 200 kN.s/m  SWL = 40 tf  share = SHARE2 }
+force gravity G { }
+force support Ground { target = Beam  with = ground  stiffness = 1e9 N/m^3  damping = 4e6 N.s/m^3 }
+lift { class = onshore  DAF = 1.2  load = Beam }
+action Up1 { start at 0 s  do wire W1 rate = -0.02 m/s  until elapsed 2 s }
+action Up2 { start at 0 s  do wire W2 rate = -0.02 m/s  until elapsed 2 s }
+action Hold { start after Up1 & Up2  do normal  until elapsed 1 s }
+action Down1 { start after Hold  do wire W1 rate = 0.02 m/s  until elapsed 3 s }
+action Down2 { start after Hold  do wire W2 rate = 0.02 m/s  until elapsed 3 s }
+stop when all done
+)";
+
+// The first and last sampled times at which the support carries nothing.
+std::pair<double, double> hanging_span(const fs::path& dir, const std::string& column) {
+  std::ifstream f(dir / "timeseries.csv");
+  std::string line, cell;
+  std::getline(f, line);
+  std::stringstream h(line);
+  int col = -1, k = 0;
+  for (; std::getline(h, cell, ','); ++k)
+    if (cell == column) col = k;
+  EXPECT_GE(col, 0) << column;
+  double first = -1, last = -1;
+  while (std::getline(f, line)) {
+    std::stringstream row(line);
+    std::vector<double> v;
+    while (std::getline(row, cell, ',')) v.push_back(std::atof(cell.c_str()));
+    if (col >= 0 && v[static_cast<std::size_t>(col)] < 0.5) {
+      if (first < 0) first = v[0];
+      last = v[0];
+    }
+  }
+  return {first, last};
+}
+
+TEST(Verdict, LoadShareJudgedFromLiftOffToSetDown) {
+  const Outcome r = run("share_hanging", replace(replace(kPickUp, "SHARE1", "0.3333"), "SHARE2", "0.6667"), 0.01);
+  const auto [off, on] = hanging_span(r.dir, "Beam.on_support");
+  ASSERT_GT(off, 0);
+  ASSERT_GT(on, off);
+  for (const char* w : {"W1", "W2"}) {
+    const auto* c = r.check("load share", w);
+    ASSERT_NE(c, nullptr) << w;
+    EXPECT_EQ(c->status, "PASS") << w;
+    // Hanging, the lever rule (the ringing after lift-off and the beam's slight tilt: 1 %);
+    // on the support the split would have been 1/2.
+    EXPECT_NEAR(c->value, std::string(w) == "W1" ? 1.0 / 3.0 : 2.0 / 3.0, 0.01) << w;
+    EXPECT_GE(c->time_of_worst, off - 0.01) << w;
+    EXPECT_LE(c->time_of_worst, on + 0.01) << w;
+  }
+}
+
+TEST(Verdict, LoadShareOffPlanWhileHanging) {
+  // Planned half and half: W2's 2/3 while hanging is over 0.5 + 0.05.
+  const Outcome r = run("share_hanging_fail", replace(replace(kPickUp, "SHARE1", "0.5"), "SHARE2", "0.5"), 0.01);
+  const auto [off, on] = hanging_span(r.dir, "Beam.on_support");
+  const auto* c = r.check("load share", "W2");
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->status, "FAIL");
+  EXPECT_NEAR(c->value, 2.0 / 3.0, 0.01);
+  EXPECT_GE(c->time_of_worst, off - 0.01);
+  EXPECT_LE(c->time_of_worst, on + 0.01);
+  EXPECT_EQ(r.check("load share", "W1")->status, "PASS");
+}
+
+// ---------------------------------------------------------------------------------------
+// Windows: a block on a revolute joint is turned 10° (Turn, 1 s at 10 deg/s), held there
+// 0.5 s (Hold) and turned back (Back). The tilt is the joint angle, exactly.
+const char* kTurn = R"(
+gravity = [0, 0, -9.80665] m/s^2
+integrator rk4 { step = 1 ms }
+body Base { fixed = true }
+body Block { mass = 10 t  shape = box(4 m, 2 m, 2 m) }
+joint J { kind = revolute  parent = Base  child = Block  axis = [1, 0, 0]  origin = [0, 0, 5] m }
+force gravity G { }
+lift { load = Block  tilt_limit = 2 deg  WINDOW }
+action Turn { start at 0.5 s  do joint J rate = 10 deg/s, ki = 0  until J.angle reaches 10 deg }
+action Hold { start after Turn  do normal  until elapsed 0.5 s }
+action Back { start after Hold  do joint J rate = -10 deg/s, ki = 0  until J.angle reaches 0 deg }
+action Rest { start after Back  do normal  until elapsed 0.5 s }
+stop when all done
+)";
+
+TEST(Verdict, WindowJudgesTheCheckOutsideTheNamedActions) {
+  // Turn and Back are excused, the hold between them is not: 10° > 2° from Turn's end.
+  const Outcome r = run("window_fail", replace(kTurn, "WINDOW", "window tilt { except = [Turn, Back] }"), 0.01);
+  const auto* c = r.check("block tilt", "Block");
+  ASSERT_NE(c, nullptr);
+  EXPECT_NEAR(c->value, 10.0, 1e-6);
+  EXPECT_EQ(c->status, "FAIL");
+  EXPECT_EQ(c->window, "except during Turn, Back");
+  const double turned = r.result.actions[0].end;
+  EXPECT_NEAR(turned, 1.5, 1e-3);
+  EXPECT_GE(c->time_of_worst, turned - 1e-9);  // the first instant outside Turn
+  EXPECT_LE(c->time_of_worst, turned + 1e-3 + 1e-9);
+  EXPECT_EQ(r.summary.at("verdict").at("checks").at(0).at("window"), "except during Turn, Back");
+  EXPECT_EQ(r.result.verdict.status, "FAIL");
+  // Without a window the same tilt fails at once.
+  const Outcome always = run("window_none", replace(kTurn, "WINDOW", ""), 0.01);
+  EXPECT_NEAR(always.check("block tilt", "Block")->value, 10.0, 1e-6);
+  EXPECT_EQ(always.check("block tilt", "Block")->window, "");
+}
+
+TEST(Verdict, WindowExcusesTheCheckInsideTheNamedActions) {
+  // The hold is excused too: outside the three actions the block is level.
+  const Outcome r = run("window_pass", replace(kTurn, "WINDOW", "window tilt { except = [Turn, Hold, Back] }"), 0.01);
+  const auto* c = r.check("block tilt", "Block");
+  ASSERT_NE(c, nullptr);
+  EXPECT_LT(c->value, 1e-6);
+  EXPECT_EQ(c->status, "PASS");
+  EXPECT_EQ(r.result.verdict.status, "PASS");
+  // `during`: judged only while Rest is under way, after the block came back level.
+  const Outcome d = run("window_during", replace(kTurn, "WINDOW", "window tilt { during = [Rest] }"), 0.01);
+  EXPECT_LT(d.check("block tilt", "Block")->value, 1e-6);
+  EXPECT_GE(d.check("block tilt", "Block")->time_of_worst, d.result.actions[2].end - 1e-9);
+  EXPECT_EQ(d.check("block tilt", "Block")->status, "PASS");
+}
+
+TEST(Verdict, WindowsInTheLanguage) {
+  Shipped s;
+  auto diags = [&](const std::string& name, const std::string& window) {
+    std::string d;
+    load(s, "window_" + name, replace(kTurn, "WINDOW", window), d);
+    return d;
+  };
+  EXPECT_EQ(diags("ok", "window tilt share { during = [Turn] }  window DAF { except = Hold }"), "");
+  EXPECT_NE(diags("key", "window tilts { except = [Turn] }").find("did you mean 'tilt'"), std::string::npos);
+  EXPECT_NE(diags("action", "window tilt { except = [Trun] }").find("undefined action 'Trun'"), std::string::npos);
+  EXPECT_NE(diags("action", "window tilt { except = [Trun] }").find("did you mean 'Turn'"), std::string::npos);
+  EXPECT_NE(diags("both", "window tilt { except = [Turn]  during = [Hold] }").find("[L03]"), std::string::npos);
+  EXPECT_NE(diags("none", "window tilt { }").find("[L04]"), std::string::npos);
+  EXPECT_NE(diags("value", "window tilt { except = 3 s }").find("[L08]"), std::string::npos);
+  EXPECT_NE(diags("twice", "window tilt { except = [Turn] }  window tilt { except = [Back] }").find("[L03]"),
+            std::string::npos);
+  EXPECT_NE(diags("unnamed", "window { except = [Turn] }").find("[L01]"), std::string::npos);
+  EXPECT_NE(diags("setting", "window tilt { excpt = [Turn] }").find("did you mean 'except'"), std::string::npos);
+}
+
+// ---------------------------------------------------------------------------------------
 // Clearance: a box falls freely (nothing holds it, no contact) towards a fixed quay whose
 // top face is 5 m below its bottom face: gap = 5 − g t²/2, face to face (exact).
 const char* kFall = R"(
@@ -363,6 +514,45 @@ stop when all done
     }
   }
   EXPECT_EQ(r.summary.at("verdict").at("warnings").size(), r.result.verdict.warnings.size());
+}
+
+// ---------------------------------------------------------------------------------------
+// Energy jumps: a 1 t rotor (I_zz = 500 kg·m², its centre on the axis, so its origin never
+// moves and the speed watch sees nothing) is driven to 10 rad/s. At once, its energy jumps
+// by ½ I ω²/m = 25 J/kg in one step of 10 ms, more than forces of 10 g could give it at
+// that speed, 10 g · √(2·25 J/kg) · 10 ms = 6.9 J/kg. Ramped at 2 rad/s² it changes by
+// I ω dω/m ≤ 0.02 J/kg a step; a body falling freely trades potential for kinetic energy
+// and keeps its sum.
+const char* kRotor = R"(
+gravity = [0, 0, -9.80665] m/s^2
+integrator rk4 { step = 10 ms }
+body Base { fixed = true }
+body Rotor { mass = 1 t  shape = cylinder(1 m, 0.5 m)  inertia = [250, 250, 500] kg.m^2 }
+joint J { kind = revolute  parent = Base  child = Rotor  axis = [0, 0, 1]  origin = [0, 0, 2] m }
+body Stone { mass = 100 kg  shape = sphere(0.2 m) }
+init { statics = off  Stone.position = [20, 0, 30] m }
+force gravity G { }
+action Spin { start at 0.5 s  do joint J rate = 10 rad/s, ki = 0 RAMP  until elapsed 1 s }
+stop when all done
+)";
+
+TEST(Verdict, EnergyJumpOfADriveStartingAtOnce) {
+  const Outcome r = run("energy_jump", replace(kRotor, "RAMP", ""));
+  EXPECT_TRUE(r.warned("energy_jump", "Rotor"));
+  EXPECT_FALSE(r.warned("jump", "Rotor"));  // the speed of its origin never changes
+  for (const auto& w : r.result.verdict.warnings)
+    if (w.kind == "energy_jump" && w.subject == "Rotor") {
+      EXPECT_NEAR(w.time, 0.51, 0.01 + 1e-9);  // the first step of the drive
+      EXPECT_NE(w.message.find("25"), std::string::npos) << w.message;
+    }
+  EXPECT_FALSE(r.warned("energy_jump", "Stone"));  // 2 s of free fall: 19.6 m/s, its energy kept
+}
+
+TEST(Verdict, NoEnergyJumpOfARampedDrive) {
+  const Outcome r = run("energy_ramp", replace(kRotor, "RAMP", ", accel = 2 rad/s^2"));
+  EXPECT_FALSE(r.warned("energy_jump", "Rotor"));
+  EXPECT_FALSE(r.warned("energy_jump", "Stone"));
+  EXPECT_FALSE(r.warned("jump", "Stone"));
 }
 
 // ---------------------------------------------------------------------------------------
