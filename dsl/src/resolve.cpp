@@ -1654,16 +1654,28 @@ void Resolver::lift_window(int file, const ast::Block& c) {
   properties(diags_, file, c, settings, "window", [&](const std::string& key, const ast::Property& p) {
     ++given;
     w.during = key == "during";
-    // One action (`except = D1`) or a list (`except = [D1, D2]`).
+    // One action (`except = D1`) or a list (`except = [D1, D2]`); the grammar nests an
+    // expression per precedence level, so a bare operand sits at the bottom of a chain.
+    auto operand = [](const ast::Expr& top) -> const ast::Operand* {
+      const ast::Expr* e = &top;
+      while (e->rest.empty()) {
+        const auto* inner = boost::get<x3::forward_ast<ast::Expr>>(&e->first);
+        if (inner == nullptr) return &e->first;
+        e = &inner->get();
+      }
+      return nullptr;
+    };
     std::vector<const ast::Expr*> items;
-    const auto* vec = p.value.rest.empty() ? boost::get<x3::forward_ast<ast::Vector>>(&p.value.first) : nullptr;
+    const ast::Operand* top = operand(p.value);
+    const auto* vec = top != nullptr ? boost::get<x3::forward_ast<ast::Vector>>(top) : nullptr;
     if (vec != nullptr && vec->get().unit.empty()) {
       for (const auto& e : vec->get().items) items.push_back(&e);
     } else {
       items.push_back(&p.value);
     }
     for (const ast::Expr* e : items) {
-      const auto* r = e->rest.empty() ? boost::get<ast::Ref>(&e->first) : nullptr;
+      const ast::Operand* o = operand(*e);
+      const auto* r = o != nullptr ? boost::get<ast::Ref>(o) : nullptr;
       if (r == nullptr || !r->tail.empty()) {
         diags_.error("L08", loc(file, *e), "'" + key + "' lists actions: " + key + " = [A1, A2]");
         ok = false;

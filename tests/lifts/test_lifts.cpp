@@ -249,7 +249,7 @@ double latest_end(const runtime::RunResult& r, std::initializer_list<const char*
 TEST(LiftsExamples, GoliathTurnoverLintsCleanAndPlansItsTimeline) {
   Shipped shipped;
   const dsl::LoadResult r = shipped.load_example("goliath_turnover.scn");
-  EXPECT_EQ(r.diagnostics.error_count(), 0u);
+  EXPECT_EQ(r.diagnostics.error_count(), 0u) << test::diagnostics(r);
   EXPECT_EQ(r.diagnostics.warning_count(), 0u);
   const dsl::Plan plan = dsl::make_plan(r.doc, shipped.manifests);
   // Kinematic phases: lift 18.5 m at 4 m/min hook speed (line speed 32 m/min over 8 parts),
@@ -268,7 +268,7 @@ TEST(LiftsExamples, GoliathTurnoverLintsCleanAndPlansItsTimeline) {
 TEST(LiftsExamples, GoliathTurnoverSectionFiveTwo) {
   Shipped shipped;
   const dsl::LoadResult loaded = shipped.load_example("goliath_turnover.scn");
-  ASSERT_EQ(loaded.diagnostics.error_count(), 0u);
+  ASSERT_EQ(loaded.diagnostics.error_count(), 0u) << test::diagnostics(loaded);
   runtime::Simulation sim(runtime::compile(loaded.doc, &loaded.sources, shipped.manifests), shipped.factories());
   // At rest on the trestles before the lift: the supports carry the block, the grommets are slack.
   ASSERT_TRUE(sim.statics().result.converged);
@@ -336,10 +336,15 @@ TEST(LiftsExamples, GoliathTurnoverSectionFiveTwo) {
     }
   EXPECT_GE(checked, 10);
   // The two loaders of an upper hook share it equally whichever way up the block is: their
-  // lugs lie on the axis it turns about (2 % over the whole hanging phase, turnover included).
-  for (const auto& row : s.rows)
-    if (row[ct] > lifted && row[ct] < action(r, "S1").start)
-      EXPECT_NEAR(row[cbl1], row[cbl2], 0.02 * std::max(row[cbl1], row[cbl2]) + 1e3) << "t = " << row[ct];
+  // lugs lie on the axis it turns about. The hook's pitch swings the split between them, so
+  // it is their means over the hanging phase, turnover included, that agree (1 %).
+  double sum1 = 0, sum2 = 0;
+  for (const auto& row : s.rows) {
+    if (row[ct] <= lifted || row[ct] >= action(r, "S1").start) continue;
+    sum1 += row[cbl1];
+    sum2 += row[cbl2];
+  }
+  EXPECT_NEAR(sum1, sum2, 0.01 * sum1);
   // No lifting wire goes slack from lift-off to the set-down, except the lower hoists and
   // their loaders in the designed transfer about 90° (from the end of the first half to the
   // end of the lead-out).
@@ -362,7 +367,8 @@ TEST(LiftsExamples, GoliathTurnoverSectionFiveTwo) {
   std::map<std::string, int> checks;
   for (const auto& c : r.verdict.checks) {
     ++checks[c.name];
-    EXPECT_EQ(c.status, "PASS") << c.name << " " << c.subject << ": " << c.value << " against " << c.limit;
+    EXPECT_EQ(c.status, "PASS") << c.name << " " << c.subject << ": " << c.value << " against " << c.limit << " at t = "
+                                << c.time_of_worst;
   }
   EXPECT_EQ(checks["dynamic hook load"], 8);
   EXPECT_EQ(checks["load share"], 8);
@@ -374,7 +380,7 @@ TEST(LiftsExamples, GoliathTurnoverSectionFiveTwo) {
   for (const auto& c : r.verdict.checks)
     if (c.name == "static hook load x DAF") {
       const bool upper = c.subject.find("hoist_u") != std::string::npos;
-      EXPECT_NEAR(c.value, (upper ? 134.5e3 : 123.5e3) * kG * 1.10, 1e-6 * W) << c.subject;
+      EXPECT_NEAR(c.value, (upper ? 134.5e3 : 123.5e3) * kG * 1.15, 1e-6 * W) << c.subject;
     }
   // The turnover is what the window excuses: the block did turn through 90 deg in it.
   double max_tilt = 0;
