@@ -323,7 +323,8 @@ action Down2 { start after Hold  do wire W2 rate = 0.02 m/s  until elapsed 3 s }
 stop when all done
 )";
 
-// The first and last sampled times at which the support carries nothing.
+// The first and last sampled times at which the support carries nothing (a bounce at the
+// set-down counts: the load hangs again for that moment).
 std::pair<double, double> hanging_span(const fs::path& dir, const std::string& column) {
   std::ifstream f(dir / "timeseries.csv");
   std::string line, cell;
@@ -347,7 +348,7 @@ std::pair<double, double> hanging_span(const fs::path& dir, const std::string& c
 }
 
 TEST(Verdict, LoadShareJudgedFromLiftOffToSetDown) {
-  const Outcome r = run("share_hanging", replace(replace(kPickUp, "SHARE1", "0.3333"), "SHARE2", "0.6667"), 0.01);
+  const Outcome r = run("share_hanging", replace(replace(kPickUp, "SHARE1", "0.3333"), "SHARE2", "0.6667"), 0.001);
   const auto [off, on] = hanging_span(r.dir, "Beam.on_support");
   ASSERT_GT(off, 0);
   ASSERT_GT(on, off);
@@ -358,21 +359,22 @@ TEST(Verdict, LoadShareJudgedFromLiftOffToSetDown) {
     // Hanging, the lever rule (up to the pitch ringing the tipping lift-off excites: 0.03);
     // on the support the split would have been 1/2.
     EXPECT_NEAR(c->value, std::string(w) == "W1" ? 1.0 / 3.0 : 2.0 / 3.0, 0.03) << w;
-    EXPECT_GE(c->time_of_worst, off - 0.01) << w;
-    EXPECT_LE(c->time_of_worst, on + 0.01) << w;
+    // Within the sampled span (sampled at every step, 1 ms).
+    EXPECT_GE(c->time_of_worst, off - 0.001 - 1e-9) << w;
+    EXPECT_LE(c->time_of_worst, on + 0.001 + 1e-9) << w;
   }
 }
 
 TEST(Verdict, LoadShareOffPlanWhileHanging) {
   // Planned half and half: W2's 2/3 while hanging is over 0.5 + 0.05.
-  const Outcome r = run("share_hanging_fail", replace(replace(kPickUp, "SHARE1", "0.5"), "SHARE2", "0.5"), 0.01);
+  const Outcome r = run("share_hanging_fail", replace(replace(kPickUp, "SHARE1", "0.5"), "SHARE2", "0.5"), 0.001);
   const auto [off, on] = hanging_span(r.dir, "Beam.on_support");
   const auto* c = r.check("load share", "W2");
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->status, "FAIL");
   EXPECT_NEAR(c->value, 2.0 / 3.0, 0.03);
-  EXPECT_GE(c->time_of_worst, off - 0.01);
-  EXPECT_LE(c->time_of_worst, on + 0.01);
+  EXPECT_GE(c->time_of_worst, off - 0.001 - 1e-9);
+  EXPECT_LE(c->time_of_worst, on + 0.001 + 1e-9);
   EXPECT_EQ(r.check("load share", "W1")->status, "PASS");
 }
 
