@@ -74,9 +74,21 @@ std::pair<mbd::BodyRef, mbd::Vec3> Plant::body_point(const std::string& body, co
   throw CompileError(origin + "body '" + body + "' has no point '" + point + "'");
 }
 
-plugin::PointRef Plant::point_ref(const std::string& dotted, const Origin& origin) const {
+std::pair<std::string, std::string> Plant::split_body_point(const std::string& dotted) const {
+  // The body's own name may be dotted (an instance's `FC.hull`): the longest prefix that
+  // names a body, then the point (`FC.hull.fl_fwd_port`).
+  for (std::size_t end = dotted.size(); end != std::string::npos && end > 0; end = dotted.rfind('.', end - 1)) {
+    const auto it = entities.find(dotted.substr(0, end));
+    if (it != entities.end() && it->second.kind == plugin::TargetKind::body)
+      return {dotted.substr(0, end), end < dotted.size() ? dotted.substr(end + 1) : std::string()};
+  }
   const auto dot = dotted.find('.');
-  const auto [b, p] = body_point(dotted.substr(0, dot), dot == std::string::npos ? "" : dotted.substr(dot + 1), origin);
+  return {dotted.substr(0, dot), dot == std::string::npos ? std::string() : dotted.substr(dot + 1)};
+}
+
+plugin::PointRef Plant::point_ref(const std::string& dotted, const Origin& origin) const {
+  const auto [body, point] = split_body_point(dotted);
+  const auto [b, p] = body_point(body, point, origin);
   return plugin::PointRef{b, {p.x(), p.y(), p.z()}};
 }
 
@@ -84,7 +96,7 @@ plugin::Settings Plant::resolve(const SettingsSpec& s, const Origin& origin) con
   plugin::Settings out = s.values;
   for (const std::string& name : s.references) {
     plugin::Settings::Value v = out.get(name);
-    const std::string body = v.text.substr(0, v.text.find('.'));
+    const std::string body = split_body_point(v.text).first;
     if (const auto it = entities.find(body); it != entities.end() && it->second.kind == plugin::TargetKind::body) {
       v.point = point_ref(v.text, origin);
       v.body = v.point.body;

@@ -29,6 +29,9 @@ struct Plant {
 
   /// A point "Body.point" or a body "Body" (its origin) as the plug-ins see it.
   [[nodiscard]] plugin::PointRef point_ref(const std::string& dotted, const Origin& origin) const;
+  /// `Body.point` → (body, point), the body the longest dotted prefix that names one
+  /// (`FC.hull.fl_fwd_port` → `FC.hull`, `fl_fwd_port`); the point empty for a bare body.
+  [[nodiscard]] std::pair<std::string, std::string> split_body_point(const std::string& dotted) const;
   /// Settings with their references resolved in the World.
   [[nodiscard]] plugin::Settings resolve(const SettingsSpec& s, const Origin& origin) const;
   [[nodiscard]] plugin::Target target(const std::string& name, plugin::TargetKind kind, const Origin& origin) const;
