@@ -151,8 +151,10 @@ struct VerdictObserver::State {
     return 0.0;
   }
   bool hanging() const {
-    for (const mbd::ForceElement* e : contacts)
+    for (const mbd::ForceElement* e : contacts) {  // a contact module's force, a support's load
       if (const auto f = plugin::observable(*e, "contact_force"); f && *f > 0) return false;
+      if (const auto f = plugin::observable(*e, "load"); f && *f > 0) return false;
+    }
     return true;
   }
   static double hook(const Hoist& h) {
