@@ -42,29 +42,29 @@ fi
 perf report -i "$work/perf.data" --stdio --no-children --sort dso,sym -F overhead,dso,sym 2> /dev/null \
   | python3 -c '
 import re, sys
-groups = [
-    ("hydro (hydrostatic: wetted box)", r"Hydrostatic|marine::(Hull|Wetted|clip|wetted|hull)|[Cc]lip|Polygon|panel"),
-    ("mooring (catenary)", r"Mooring|[Cc]atenary|Lumped"),
-    ("wind", r"Wind|wind"),
-    ("contact (support)", r"Support|support"),
-    ("other forces (gravity, damper, wires)", r"Gravity|Damper|Wire|BodyLoad|ForceAccumulator"),
-    ("DEVS and scenario", r"devs::|scenario::|Host::|Actor|Guard|Condition"),
-    ("recording", r"io::|Recorder|Series|format_number|Csv|csv"),
-    ("dynamics and integrator", r"mbd::|solve::|Eigen|World|aba|Articulated|Rk4|integrat"),
+# (group, library or None, symbol pattern): the first that matches takes the sample.
+rules = [
+    ("mooring (catenary)", "libscn_marine", r"Mooring|[Cc]atenary|Lumped"),
+    ("wind", "libscn_marine", r"Wind"),
+    ("hydro (hydrostatic: wetted box)", "libscn_marine", r"."),
+    ("contact (support)", "libscn_forces", r"Support"),
+    ("other forces (gravity, damper, wires)", None, r"Gravity|Damper|BodyLoad|Wire::|ForceAccumulator|libscn_forces"),
+    ("DEVS and scenario", None, r"devs::|scenario::|Host::|Actor|Guard|Condition|libscn_actors"),
+    ("recording (samples, verdict)", None, r"io::|Recorder|Series|Verdict|printf|strtod|to_chars|format"),
+    ("dynamics and integrator", None, r"mbd::|solve::|Eigen|World"),
 ]
-tot = {g: 0.0 for g, _ in groups}; other = 0.0; seen = 0.0
+tot = {g: 0.0 for g, _, _ in rules}; other = 0.0
 for line in sys.stdin:
-    m = re.match(r"\s*([0-9.]+)%\s+(\S+)\s+(.*)$", line)
+    m = re.match(r"\s*([0-9.]+)%\s+(\S+)\s+\[\.\]\s+(.*)$", line)
     if not m: continue
     pct, dso, sym = float(m.group(1)), m.group(2), m.group(3)
-    seen += pct
-    for g, pat in groups:
-        if re.search(pat, sym):
+    for g, lib, pat in rules:
+        if (lib is None or dso.startswith(lib)) and (re.search(pat, sym) or re.search(pat, dso)):
             tot[g] += pct; break
     else:
         other += pct
 print("perf split of one run (% of its samples):")
-for g, _ in groups: print(f"  {g:40s} {tot[g]:5.1f} %")
-label = "other (libc, allocation, unresolved)"
+for g, _, _ in rules: print(f"  {g:40s} {tot[g]:5.1f} %")
+label = "other (libc, libm, unresolved)"
 print(f"  {label:40s} {other:5.1f} %")
 '
