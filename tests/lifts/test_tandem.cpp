@@ -222,7 +222,10 @@ TEST(TandemLift, SectionFiveThree) {
   const std::size_t ct = s.col("time");
   const std::size_t cbx = s.col("B.hull.x"), cby = s.col("B.hull.y"), cbz = s.col("B.hull.z");
   const std::size_t cx = s.col("Block.x"), cy = s.col("Block.y"), cz = s.col("Block.z");
-  const std::size_t cF1 = s.col("FC_sling_p.tension"), cF2 = s.col("FC_sling_s.tension");
+  // The floating crane's part of the block: its main hoist less its hook block (the two
+  // grommets under the hook are inclined, their tensions add up to more than the load).
+  const std::size_t cF = s.col("FC.main_hoist.tension");
+  const double fc_hook = 60e3 * kG;
   const std::size_t cG1 = s.col("GC1_grommet.tension"), cG2 = s.col("GC2_grommet.tension");
 
   // The barge separates: from lift-off on, the block's bottom stays above the deck (the deck
@@ -251,7 +254,7 @@ TEST(TandemLift, SectionFiveThree) {
   int checked = 0;
   for (const auto& row : s.rows) {
     if (row[ct] < hung_from || row[ct] > hung_to) continue;
-    const double f = row[cF1] + row[cF2], g1 = row[cG1], g2 = row[cG2], sum = f + g1 + g2;
+    const double f = row[cF] - fc_hook, g1 = row[cG1], g2 = row[cG2], sum = f + g1 + g2;
     EXPECT_NEAR(f / sum, F, 0.05) << "t = " << row[ct];
     EXPECT_NEAR(g1 / sum, G, 0.05) << "t = " << row[ct];
     EXPECT_NEAR(g2 / sum, G, 0.05) << "t = " << row[ct];
@@ -262,7 +265,7 @@ TEST(TandemLift, SectionFiveThree) {
   // the block changes the split by less.
   for (const auto& row : s.rows) {
     if (row[ct] < lifted + 5 || row[ct] > lifted + 25) continue;
-    EXPECT_NEAR(row[cF1] + row[cF2], F * W, 0.01 * W) << "t = " << row[ct];
+    EXPECT_NEAR(row[cF] - fc_hook, F * W, 0.01 * W) << "t = " << row[ct];
     EXPECT_NEAR(row[cG1], G * W, 0.01 * W) << "t = " << row[ct];
     EXPECT_NEAR(row[cG2], G * W, 0.01 * W) << "t = " << row[ct];
   }
