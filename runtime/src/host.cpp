@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "scn/io/files.hpp"
@@ -32,10 +33,24 @@ Host::Host(const RunSpec& spec, const Factories& factories)
           it->second.kind == plugin::TargetKind::joint)
         held.emplace_back(it->second.multibody, it->second.joint);
     }
-    statics_ = solve_initial_statics(plant_.world, plant_.x0, held, plant_.environment.gravity);
+    if (spec.sea.waves.kind == env::WaveSpec::Kind::calm) {
+      statics_ = solve_initial_statics(plant_.world, plant_.x0, held, plant_.environment.gravity);
+    } else {
+      // In still water: the waves are not part of the equilibrium (their mean pressure is the
+      // still-water one; their mean drift is a dynamic effect), as in the statics before an
+      // OrcaFlex run. The same plant without waves balances; its positions start the run.
+      RunSpec calm = spec;
+      calm.sea.waves = env::WaveSpec{};
+      Plant still(calm, factories);
+      still.x0 = plant_.x0;
+      statics_ = solve_initial_statics(still.world, still.x0, held, still.environment.gravity);
+      plant_.x0.head(plant_.world.nq()) = still.x0.head(still.world.nq());
+      statics_.still_water = true;
+    }
     plant_.world.update(0.0, plant_.x0);
   }
   check_support_step(spec, plant_, spec.integrator.method, spec.integrator.options.step);
+  init_bounds();
   integrator_->reset(0.0, plant_.x0);
   integrator_->set_step_observer([this](double t0, double t1) {
     if (step_hook_) step_hook_(t0, t1);
@@ -312,6 +327,34 @@ bool Host::stop_holds(scenario::Time t) {
   return scenario::truth(*spec_.stop, context(nullptr, fired_relation(EventHit::Owner::kStop, 0, t, true)));
 }
 
+std::string Host::likely_cause(double t) const {
+  const mbd::World& w = plant_.world;
+  // The stiffest wire against the step: a period under ~10 steps is the usual cause.
+  std::ostringstream os;
+  os << "the step (" << format_number(spec_.integrator.options.step)
+     << " s) may be too large for the model's stiffest element (a contact, a support or a wire): reduce the step or "
+        "use an implicit integrator (hht_alpha, cvode)";
+  std::string cause = os.str();
+  double m_min = 1e300;
+  for (int mb = 0; mb < w.num_multibodies(); ++mb)
+    for (int i = 0; i < w.model(mb).num_bodies(); ++i)
+      if (w.model(mb).joint_nv(i) > 0) m_min = std::min(m_min, w.model(mb).mass(i));
+  double worst = 1e300;
+  for (const auto& [name, wire] : plant_.wires) {
+    const double k = wire->params().parts * wire->params().EA / std::max(1e-9, wire->unstretched_length(t));
+    const double period = 2 * M_PI * std::sqrt(m_min / k);
+    if (period < worst && period < 10 * spec_.integrator.options.step) {
+      worst = period;
+      std::ostringstream ws;
+      ws << "wire '" << name << "' (hook stiffness " << format_number(k) << " N/m) has a natural period of about "
+         << format_number(period) << " s against a step of " << format_number(spec_.integrator.options.step)
+         << " s: reduce the step or use an implicit integrator (hht_alpha, cvode)";
+      cause = ws.str();
+    }
+  }
+  return cause;
+}
+
 void Host::check_finite(double t) const {
   const mbd::VecX& x = integrator_->state();
   if (x.allFinite()) return;
@@ -328,27 +371,98 @@ void Host::check_finite(double t) const {
         culprit = "joint '" + m.joint_name(j) + "' of multibody '" + m.name() + "' (body '" + m.body_name(j) + "')";
     }
   }
-  // The stiffest wire against the step: a period under ~10 steps is the usual cause.
-  std::string cause = "the step may be too large for the model's stiffest element";
-  double m_min = 1e300;
-  for (int mb = 0; mb < w.num_multibodies(); ++mb)
-    for (int i = 0; i < w.model(mb).num_bodies(); ++i)
-      if (w.model(mb).joint_nv(i) > 0) m_min = std::min(m_min, w.model(mb).mass(i));
-  double worst = 1e300;
-  for (const auto& [name, wire] : plant_.wires) {
-    const double k = wire->params().parts * wire->params().EA / std::max(1e-9, wire->unstretched_length(t));
-    const double period = 2 * M_PI * std::sqrt(m_min / k);
-    if (period < worst) {
-      worst = period;
-      std::ostringstream os;
-      os << "wire '" << name << "' (hook stiffness " << format_number(k) << " N/m) has a natural period of about "
-         << format_number(period) << " s against a step of " << format_number(spec_.integrator.options.step)
-         << " s: reduce the step or use an implicit integrator (hht_alpha, cvode)";
-      cause = os.str();
+  std::string kept;
+  if (divergence_) kept = "; the results are kept up to t = " + format_number(divergence_->last_good) + " s, the last step within bounds";
+  throw RunError("t = " + format_number(t) + " s: the state became NaN or infinite at " + culprit + kept +
+                 "; likely cause: " + likely_cause(t));
+}
+
+void Host::init_bounds() {
+  mbd::World& w = plant_.world;
+  w.update(0.0, plant_.x0);
+  Bounds& b = bounds_;
+  double extent = 0, mass = 0;
+  for (int mb = 0; mb < w.num_multibodies(); ++mb) {
+    const mbd::Model& m = w.model(mb);
+    for (int j = 0; j < m.num_bodies(); ++j) {
+      const mbd::BodyRef r{mb, j};
+      extent = std::max(extent, w.body_position(r).norm());
+      if (std::find(plant_.fixed_bodies.begin(), plant_.fixed_bodies.end(), m.body_name(j)) != plant_.fixed_bodies.end())
+        continue;
+      b.bodies.push_back(r);
+      b.names.push_back(m.body_name(j));
+      mass += m.mass(j);
     }
   }
-  throw RunError("t = " + format_number(t) + " s: the state became NaN or infinite at " + culprit +
-                 "; likely cause: " + cause);
+  const double g = plant_.environment.gravity;
+  b.position = 10e3 + 10 * extent;  // 10 km beyond the model's extent: no yard, no mooring spread
+  b.speed = 100.0;                  // m/s: a free fall of 500 m; cranes and vessels move at a few m/s
+  b.rate = 20 * M_PI;               // rad/s: ten revolutions per second
+  b.energy = mass * (g * 10.0 + 0.5 * 10.0 * 10.0);  // lifting everything 10 m and moving it at 10 m/s
+  for (const auto& [name, wire] : plant_.wires) {
+    double bound = g * mass > 0 ? 100 * g * mass : std::numeric_limits<double>::infinity();
+    for (const CapacitySpec& c : spec_.capacities)
+      if (c.kind == plugin::TargetKind::wire && c.entity == name && c.settings.values.has("MBL"))
+        bound = std::min(bound, 10 * c.settings.values.number("MBL"));
+    b.tension.push_back(bound);
+  }
+  b.energy_watched = !plant_.environment.sea.waves && !plant_.environment.air.wind;
+  for (const ModuleSpec& m : spec_.modules)
+    if (m.kind == "wind" || m.kind == "current") b.energy_watched = false;
+}
+
+void Host::diverged(double t0, double t1, const std::string& what) {
+  divergence_ = Divergence{t1, t0, what};
+  throw RunError("t = " + format_number(t1) + " s: the run diverged: " + what +
+                 "; the results are kept up to t = " + format_number(t0) +
+                 " s, the last step within bounds; likely cause: " + likely_cause(t1));
+}
+
+void Host::check_bounds(double t0, double t1) {
+  if (!integrator_->state().allFinite()) {
+    divergence_ = Divergence{t1, t0, "the state became NaN or infinite"};
+    check_finite(t1);
+  }
+  const mbd::World& w = plant_.world;
+  const Bounds& b = bounds_;
+  auto num = [](double x) { return format_number(x); };
+  for (std::size_t i = 0; i < b.bodies.size(); ++i) {
+    const double r = w.body_position(b.bodies[i]).norm();
+    if (r > b.position)
+      diverged(t0, t1, "body '" + b.names[i] + "' is " + num(r) + " m from the origin, beyond the bound of " +
+                           num(b.position) + " m (10 km beyond the model's extent)");
+    const double v = w.point_velocity(b.bodies[i], mbd::Vec3::Zero()).norm();
+    if (v > b.speed)
+      diverged(t0, t1, "body '" + b.names[i] + "' moves at " + num(v) + " m/s, beyond the bound of " + num(b.speed) + " m/s");
+    const mbd::Data& d = w.data(b.bodies[i].multibody);
+    const double omega = d.v[static_cast<std::size_t>(b.bodies[i].body)].head<3>().norm();
+    if (omega > b.rate)
+      diverged(t0, t1, "body '" + b.names[i] + "' turns at " + num(omega) + " rad/s, beyond the bound of " + num(b.rate) +
+                           " rad/s (ten revolutions per second)");
+  }
+  for (std::size_t i = 0; i < plant_.wires.size(); ++i) {
+    const double T = plant_.wires[i].second->total_tension();
+    if (T > b.tension[i])
+      diverged(t0, t1, "wire '" + plant_.wires[i].first + "' carries " + num(T) + " N, beyond the bound of " +
+                           num(b.tension[i]) + " N (10 x its MBL, or 100 x the weight of every moving body)");
+  }
+  // A running action supplies energy unless it is a collector (`normal`: it drives nothing).
+  const bool driven =
+      std::any_of(actions_.begin(), actions_.end(), [](const Action& a) { return a.armed && a.spec->kind != "normal"; });
+  if (!b.energy_watched || driven) {
+    energy_ref_set_ = false;
+    return;
+  }
+  const double E = w.kinetic_energy() + w.potential_energy();
+  if (!energy_ref_set_) {
+    energy_ref_ = E;
+    energy_ref_t_ = t1;
+    energy_ref_set_ = true;
+  } else if (E - energy_ref_ > b.energy) {
+    diverged(t0, t1, "the mechanical energy grew by " + num(E - energy_ref_) + " J since t = " + num(energy_ref_t_) +
+                         " s with no drive, wave or wind to supply it, beyond the bound of " + num(b.energy) +
+                         " J (lifting every moving body 10 m and moving it at 10 m/s)");
+  }
 }
 
 scenario::AdvanceOutcome Host::advance(scenario::Time t_end) {

@@ -18,6 +18,14 @@ namespace scn::runtime {
 /// Thrown from inside the integration when the run is interrupted (Ctrl-C, SIGTERM …).
 struct Interrupted {};
 
+/// A run that left the physical bounds (Host::check_bounds, docs/language.md §9): the step
+/// [last_good, time] where it happened and what was out of bounds.
+struct Divergence {
+  double time = 0;       ///< end of the step where a bound was exceeded (s)
+  double last_good = 0;  ///< the last accepted state within bounds: the kept results end here (s)
+  std::string what;      ///< "body 'Block' speed 134 m/s, bound 100 m/s"
+};
+
 class Host final : public scenario::ScenarioHost, public plugin::ActorContext {
  public:
   /// Per-step observation: called with the accepted step [t0, t1] (dense output valid there).
@@ -57,6 +65,14 @@ class Host final : public scenario::ScenarioHost, public plugin::ActorContext {
   [[nodiscard]] double dynamics_seconds() const { return dynamics_seconds_; }
   [[nodiscard]] const StaticsReport& statics() const { return statics_; }
   [[nodiscard]] int guard_firings(std::size_t g) const { return guard_fires_[g]; }
+  /// Checks the accepted step [t0, t1] (the World evaluated at t1) against the physical
+  /// bounds: a state that is not finite, a body farther than bounds_.position from the origin
+  /// or faster than bounds_.speed, a body or joint turning faster than bounds_.rate, a wire
+  /// tension beyond bounds_.tension, or the mechanical energy growing by more than
+  /// bounds_.energy while nothing supplies it. Throws RunError naming the time, the value and
+  /// a likely cause, and keeps the details in divergence().
+  void check_bounds(double t0, double t1);
+  [[nodiscard]] const std::optional<Divergence>& divergence() const { return divergence_; }
 
  private:
   struct Armed {  // one state event: a relation of some condition
@@ -87,6 +103,23 @@ class Host final : public scenario::ScenarioHost, public plugin::ActorContext {
   /// holds, from the behaviour's time_of(); nullopt when it must be located.
   std::optional<double> exact_reach_time(const Action& a, const scenario::Condition& r) const;
   void check_finite(double t) const;
+  /// Why a run usually diverges, for the message: the stiffest wire against the step.
+  std::string likely_cause(double t) const;
+  void init_bounds();
+  [[noreturn]] void diverged(double t0, double t1, const std::string& what);
+  /// The physical bounds of this model (init_bounds; docs/language.md §9).
+  struct Bounds {
+    double position = 0, speed = 0, rate = 0, energy = 0;
+    std::vector<double> tension;       ///< per plant wire (N)
+    std::vector<mbd::BodyRef> bodies;  ///< the moving bodies
+    std::vector<std::string> names;
+    bool energy_watched = false;       ///< no wave, wind or current module: energy has no source but the drives
+  };
+  Bounds bounds_;
+  double energy_ref_ = 0;     ///< mechanical energy when the last source stopped (J)
+  double energy_ref_t_ = 0;   ///< its time (s)
+  bool energy_ref_set_ = false;
+  std::optional<Divergence> divergence_;
   [[noreturn]] void actor_failed(scenario::ActionIndex a, const char* what, const std::exception& e) const;
 
   const RunSpec& spec_;

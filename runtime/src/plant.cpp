@@ -1,5 +1,7 @@
 #include "plant.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 
 #include "scn/env/spec.hpp"
@@ -192,7 +194,39 @@ void Plant::build_initial_state(const RunSpec& spec) {
       throw CompileError(ws.origin + "init: unknown wire '" + ws.wire + "'");
     wire_lengths0.emplace_back(it->second.wire, ws.length);
   }
+  if (spec.statics) hang_unplaced_bodies(spec);
   restore_initial_state();
+}
+
+void Plant::hang_unplaced_bodies(const RunSpec& spec) {
+  auto floating_unplaced = [&](const std::string& body) {
+    const auto it = entities.find(body);
+    if (it == entities.end() || it->second.kind != plugin::TargetKind::body || it->second.body.is_ground()) return false;
+    const mbd::BodyRef b = it->second.body;
+    if (world.model(b.multibody).joint_type(b.body) != mbd::JointType::free) return false;
+    // A body something else carries (a contact, a support, the water) is not guessed hanging.
+    for (const ModuleSpec& m : spec.modules)
+      if (m.target == body && m.kind != "damper") return false;
+    return std::none_of(spec.body_init.begin(), spec.body_init.end(), [&](const BodyInit& i) { return i.body == body; });
+  };
+  std::vector<std::string> placed;
+  for (const WireSpec& w : spec.wires) {
+    for (const auto& [load, top] : {std::pair{&w.b, &w.a}, std::pair{&w.a, &w.b}}) {
+      if (!floating_unplaced(load->body) || floating_unplaced(top->body)) continue;
+      if (std::find(placed.begin(), placed.end(), load->body) != placed.end()) continue;
+      world.update(0.0, x0);  // the other end's pose from the joints and the bodies placed so far
+      const mbd::Vec3 p_top = world.point_position(body_point(top->body, "", w.origin).first, top->position);
+      double L0 = w.params.L0;
+      for (const WireInit& ws : spec.wire_init)
+        if (ws.wire == w.name) L0 = ws.length;
+      const mbd::Vec3 origin = p_top - mbd::Vec3(0, 0, L0) - load->position;  // upright: the point straight below
+      const mbd::BodyRef b = entities.at(load->body).body;
+      mbd::VecX pose(7);
+      pose << origin.x(), origin.y(), origin.z(), 1, 0, 0, 0;
+      world.set_joint_position(x0, b.multibody, b.body, pose);
+      placed.push_back(load->body);
+    }
+  }
 }
 
 void Plant::restore_initial_state() {

@@ -40,6 +40,9 @@ struct Plant {
   void build_wires(const RunSpec& spec);
   void build_modules(const RunSpec& spec, const Factories& factories);
   void build_initial_state(const RunSpec& spec);
+  /// The statics' starting guess for a floating body that init does not place and that hangs
+  /// on a wire: under the wire's other end, the wire vertical at its unstretched length.
+  void hang_unplaced_bodies(const RunSpec& spec);
   std::pair<mbd::BodyRef, mbd::Vec3> body_point(const std::string& body, const std::string& point,
                                                 const Origin& origin) const;
   const RunSpec& spec_;  // outlives the plant (owned by the Simulation)

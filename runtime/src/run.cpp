@@ -232,6 +232,7 @@ RunResult Simulation::run(const RunOptions& o) {
     const auto r0 = Clock::now();
     flush(t0);
     host.evaluate(t1, host.integrator().state());
+    host.check_bounds(t0, t1);  // a diverging step is neither tracked nor recorded
     track(t1);
     verdict.observe(t1);
     bool sampled = false;
@@ -277,6 +278,12 @@ RunResult Simulation::run(const RunOptions& o) {
   host.set_step_hook({});
   if (o.progress) std::fprintf(stderr, "\r%70s\r", "");
   res.end_time = std::min(runner.time(), host.integrator().time());
+  if (const std::optional<Divergence>& d = host.divergence()) {  // the kept results end at the last good step
+    res.end_reason = "diverged";
+    res.diverged = true;
+    res.diverged_time = d->time;
+    res.end_time = std::min(res.end_time, d->last_good);
+  }
   flush(res.end_time * (1 + 1e-12));
   pending.clear();  // past the end
   // The verdict sees the state at the end time too (the step beyond it is dropped).
@@ -321,6 +328,8 @@ RunResult Simulation::run(const RunOptions& o) {
   j["end_reason"] = res.end_reason;
   j["ok"] = res.ok;
   if (!res.ok) j["error"] = res.error;
+  if (const std::optional<Divergence>& d = host.divergence())
+    j["diverged"] = {{"time", d->time}, {"last_good", d->last_good}, {"what", d->what}};
   j["end_time"] = res.end_time;
   j["actions"] = J::array();
   for (const ActionResult& a : res.actions) {

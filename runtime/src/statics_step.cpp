@@ -44,6 +44,7 @@ std::string statics_json(const StaticsReport& rep, int indent, bool with_time) {
   j["residual_at"] = r.residual_at;
   j["iterations"] = r.iterations;
   j["method"] = r.method;
+  if (rep.still_water) j["still_water"] = true;
   if (with_time) j["seconds"] = r.seconds;
   j["unconstrained"] = r.unconstrained;
   j["wires"] = nlohmann::ordered_json::array();
@@ -67,6 +68,7 @@ std::string statics_text(const StaticsReport& rep) {
                 r.converged ? "balanced" : "NOT balanced", r.method.c_str(), r.iterations, 1e3 * r.seconds, r.residual,
                 r.residual_at.empty() ? "-" : r.residual_at.c_str());
   os << buf;
+  if (rep.still_water) os << "  in still water: the waves are left out of the equilibrium\n";
   if (!r.converged) os << "  " << r.message << "\n";
   for (const auto& w : r.wires) {
     std::snprintf(buf, sizeof buf, "  wire %-12s tension %12.6g kN  strain %.4g %%%s\n", w.name.c_str(), w.tension / 1e3,

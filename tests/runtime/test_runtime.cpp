@@ -207,15 +207,42 @@ action Hold { start at 0 s  do normal  until elapsed 10 s }
   runtime::RunOptions o;
   const fs::path out = test::scratch("blowup");
   o.output_dir = out.string();
+  o.record_interval = 0.05;  // one sample per step: the series sees every step the summary does
   const runtime::RunResult r = sim.run(o);
   ASSERT_FALSE(r.ok);
+  EXPECT_TRUE(r.diverged);
   EXPECT_NE(r.error.find("t = "), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("the run diverged"), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("wire 'W'"), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("reduce the step"), std::string::npos) << r.error;
   auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
-  EXPECT_EQ(summary["end_reason"], "failed");
+  EXPECT_EQ(summary["end_reason"], "diverged");
   EXPECT_FALSE(summary["ok"].get<bool>());
-  EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+  EXPECT_NEAR(summary["diverged"]["time"].get<double>() - summary["diverged"]["last_good"].get<double>(), 0.05, 1e-9);
+  EXPECT_DOUBLE_EQ(summary["end_time"].get<double>(), summary["diverged"]["last_good"].get<double>());
+  // Long before NaN: the step that left the bounds is not in the results, and the summary's
+  // extremum is the series' own (same steps, 9 significant digits in the CSV).
+  std::istringstream csv(slurp(out / "timeseries.csv"));
+  std::string header, line;
+  std::getline(csv, header);
+  std::vector<std::string> names;
+  for (std::istringstream h(header); std::getline(h, line, ',');) names.push_back(line);
+  const auto col = static_cast<std::size_t>(std::find(names.begin(), names.end(), "W.tension") - names.begin());
+  ASSERT_LT(col, names.size());
+  double max_t = -1e300, t_of_max = 0, last_t = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> cells;
+    for (std::istringstream c(line); std::getline(c, line, ',');) cells.push_back(std::stod(line));
+    ASSERT_TRUE(std::isfinite(cells[col]));
+    if (cells[col] > max_t) max_t = cells[col], t_of_max = cells[0];
+    last_t = cells[0];
+  }
+  EXPECT_NEAR(last_t, summary["end_time"].get<double>(), 1e-9);
+  const double max_summary = summary["wires"][0]["max_tension"].get<double>();
+  EXPECT_NEAR(max_summary, max_t, 1e-8 * std::abs(max_t));
+  EXPECT_NEAR(summary["wires"][0]["time_of_max"].get<double>(), t_of_max, 1e-9);
+  // Within the bound that stopped it: 100 x the weight of the 1 t mass.
+  EXPECT_LE(max_summary, 100 * 1000 * 9.80665);
 }
 
 TEST(Runtime, LargeTimeSeriesAlsoGoesToHdf5) {

@@ -160,3 +160,78 @@ TEST(RuntimeStatics, StaticsTakesOnOrOff) {
   ASSERT_EQ(r.diagnostics.error_count(), 1u);
   EXPECT_NE(r.diagnostics.all()[0].message.find("statics takes on or off"), std::string::npos);
 }
+
+// A block that init does not place, hung on one wire: the statics start it under the hook at
+// the wire's unstretched length and settle it at the hand-computed stretch δ = W L0 / EA.
+TEST(RuntimeStatics, HungBlockWithoutAnInitPositionSettlesAtTheStretch) {
+  Shipped shipped;
+  const dsl::LoadResult loaded = shipped.load("hung.scn", R"(
+gravity = [0, 0, -9.80665] m/s^2
+body Top { fixed = true  point hook = [2, -1, 30] m }
+body Block { mass = 50 t  shape = box(4 m, 4 m, 2 m)  point hook = [0, 0, 1] m }
+wire W1 { from = Top.hook  to = Block.hook  length = 15 m  EA = 500 MN }
+force gravity G { }
+action Hold { start at 0 s  do normal  until elapsed 1 s }
+)");
+  runtime::Simulation sim = shipped.simulation(loaded);
+  ASSERT_TRUE(sim.statics().result.converged) << sim.statics().result.message;
+  const double W = 50e3 * kG, delta = W * 15 / 500e6;
+  mbd::World& w = sim.world();
+  const mbd::Vec3 p = w.body_position(w.body("Block", "Block"));
+  EXPECT_NEAR(p.z(), 30 - 15 - delta - 1, 1e-9);
+  EXPECT_NEAR(p.x(), 2, 1e-9);
+  EXPECT_NEAR(p.y(), -1, 1e-9);
+  EXPECT_NEAR(sim.statics().result.wires[0].tension / W, 1.0, 1e-9);
+}
+
+// A free-floating box barge in waves: the statics balance it in still water (the waves are
+// left out: in them nothing would hold it against their surge force). 20 × 10 × 4 m of
+// 410 t floats at draft m / (ρ L B) = 410 000 / (1025 · 20 · 10) = 2 m, its centre (the
+// body origin) on the still-water level; surge, sway and yaw stay at the guess.
+TEST(RuntimeStatics, FreeFloaterInWavesStartsFromTheStillWaterStatics) {
+  Shipped shipped;
+  const dsl::LoadResult loaded = shipped.load("floater.scn", R"(
+gravity = [0, 0, -9.80665] m/s^2
+integrator rk4 { step = 20 ms }
+sea { depth = 30 m  density = 1025 kg/m^3  waves = regular(height = 1 m, period = 6 s, heading = 20 deg) }
+body Barge { mass = 410 t  shape = box(20 m, 10 m, 4 m) }
+joint Float { kind = free  child = Barge }
+force gravity G { }
+force hydrostatic H { target = Barge  hull = box  size = [20, 10, 4] m  surface = incident  panel = 2 m }
+init { Barge.position = [10, -5, 0.7] m  Barge.rpy = [0.01, 0.02, 0.3] rad }
+action Ride { start at 0 s  do normal  until elapsed 2 s }
+)");
+  runtime::Simulation sim = shipped.simulation(loaded);
+  const runtime::StaticsReport& st = sim.statics();
+  ASSERT_TRUE(st.solved);
+  ASSERT_TRUE(st.result.converged) << st.result.message;
+  EXPECT_TRUE(st.still_water);
+  mbd::World& w = sim.world();
+  const mbd::BodyRef b = w.body("Barge", "Barge");
+  EXPECT_NEAR(w.body_position(b).z(), 0.0, 1e-6);
+  EXPECT_NEAR(w.body_position(b).x(), 10.0, 1e-9);
+  EXPECT_NEAR(w.body_position(b).y(), -5.0, 1e-9);
+  const mbd::Vec3 rpy = w.body_euler_angles(b);
+  EXPECT_NEAR(rpy.x(), 0.0, 1e-6);
+  EXPECT_NEAR(rpy.y(), 0.0, 1e-6);
+  EXPECT_NEAR(rpy.z(), 0.3, 1e-9);
+  EXPECT_EQ(st.result.unconstrained.size(), 3u);
+  // The run then starts in the waves from there.
+  runtime::RunOptions o;
+  o.until = 1.0;
+  const runtime::RunResult r = sim.run(o);
+  EXPECT_TRUE(r.ok) << r.error;
+}
+
+// The shipped example: statics on again, balanced in still water.
+TEST(RuntimeStatics, BargeInWavesExampleStartsFromStatics) {
+  Shipped shipped;
+  const dsl::LoadResult loaded = shipped.load("barge_in_waves.scn", "");
+  EXPECT_TRUE(loaded.doc.model.init.statics);
+  runtime::Simulation sim = shipped.simulation(loaded);
+  ASSERT_TRUE(sim.statics().result.converged) << sim.statics().result.message;
+  EXPECT_TRUE(sim.statics().still_water);
+  mbd::World& w = sim.world();
+  // Draft 9225 t / (1025 kg/m³ · 100 m · 30 m) = 3 m: the box centre on the still-water level.
+  EXPECT_NEAR(w.body_position(w.body("Barge", "Barge")).z(), 0.0, 1e-6);
+}

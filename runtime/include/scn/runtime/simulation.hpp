@@ -81,6 +81,10 @@ struct RunResult {
   std::string end_reason;           // "all actions ended", "stop condition met", …
   bool ok = true;                   // false: numerical failure or plug-in error
   std::string error;                // the message when !ok
+  /// The run left the physical bounds (or became NaN) in the step ending at diverged_time;
+  /// end_time is then the last step within bounds, where every kept result ends.
+  bool diverged = false;
+  double diverged_time = -1;
   /// Actions whose drive stopped at a capacity (`scn run` exits 3 when any, see
   /// docs/language.md); the run itself went on.
   [[nodiscard]] bool any_action_failed() const {

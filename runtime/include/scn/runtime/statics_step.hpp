@@ -25,6 +25,9 @@ struct StaticsReport {
   bool solved = false;            ///< false: skipped (`init { statics = off }`)
   solve::StaticsResult result;
   std::vector<ContactLoad> contacts;
+  /// Solved in still water: the scenario's waves left out of the equilibrium (see
+  /// docs/language.md, init: Statics).
+  bool still_water = false;
 };
 
 /// Statics that did not balance: the message says what and where; the report has the rest.
