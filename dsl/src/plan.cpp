@@ -29,11 +29,20 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Value of a trigger: pending (a predecessor is not settled), unknown (state-dependent), a time.
+// Value of a trigger: pending (a predecessor is not settled), unknown (state-dependent), a time
+// — absolute, or relative to a state-dependent event (`anchor`).
 struct TriggerValue {
   enum class State { pending, unknown, known, never } state = State::unknown;
   double time = 0;
-  std::string binding;  // action that fixes the time
+  std::string anchor;   // empty: `time` is absolute; else `time` is after this event
+  std::string binding;  // action (or guard) that fixes the time
+};
+
+// What a driven target's value is from a time on (the history of a joint or wire).
+struct Mark {
+  std::string anchor;           // empty: absolute time
+  double time = 0;              // [s] (after the anchor)
+  std::optional<double> value;  // nullopt: unknown from here (a drive with a state-dependent end)
 };
 
 std::string fmt(double v, int precision = 3) {
@@ -76,6 +85,7 @@ class Planner {
       p.actor_kind = acts[i].actor_kind;
       p.target = acts[i].target;
     }
+    for (const auto& g : doc_.scenario.guards) earliest_[g.id + ".fired"] = g.hold;
     live_fixpoint();
     settle_all();
     double total = 0;
@@ -85,18 +95,62 @@ class Planner {
         if (last == acts.size() || *plan_.actions[i].end > total) last = i;
         total = *plan_.actions[i].end;
       }
-    if (last != acts.size()) {
-      plan_.total = total;
-      for (std::size_t i = last; i < acts.size();) {
-        plan_.critical_path.insert(plan_.critical_path.begin(), acts[i].id);
-        const auto it = index_.find(plan_.actions[i].binding_predecessor);
-        if (it == index_.end() || std::find(plan_.critical_path.begin(), plan_.critical_path.end(),
-                                            acts[it->second].id) != plan_.critical_path.end())
-          break;
-        i = it->second;
+    if (last != acts.size()) plan_.total = total;
+    // The latest end as far as known: absolute ends, and relative ones with their event at
+    // its earliest.
+    double latest = -kInf;
+    std::size_t tail = acts.size();
+    for (std::size_t i = 0; i < acts.size(); ++i) {
+      const PlannedAction& p = plan_.actions[i];
+      std::optional<double> e;
+      if (p.end) e = *p.end;
+      else if (p.end_after) e = earliest(p.anchor) + *p.end_after;
+      if (e && *e > latest + 1e-9) {
+        latest = *e;
+        tail = i;
       }
     }
+    if (tail != acts.size()) {
+      plan_.critical_path = chain(tail, "");
+      if (!plan_.actions[tail].end) {
+        plan_.total_after_event = plan_.actions[tail].anchor;
+        plan_.total_after = plan_.actions[tail].end_after;
+      }
+    }
+    // Per event: how long the actions planned after it take, and their chain.
+    for (PlanEvent& ev : plan_.events) {
+      std::size_t last_after = acts.size();
+      for (std::size_t i = 0; i < acts.size(); ++i) {
+        const PlannedAction& p = plan_.actions[i];
+        if (p.anchor != ev.name || !p.end_after) continue;
+        if (!ev.span || *p.end_after > *ev.span + 1e-9) {
+          ev.span = *p.end_after;
+          last_after = i;
+        }
+      }
+      if (last_after != acts.size()) ev.critical_path = chain(last_after, ev.name);
+    }
     return plan_;
+  }
+
+  // The chain of binding predecessors that ends with action i: back to t = 0, or to the
+  // action (or guard) whose state-dependent end is `stop_at` (empty: all the way).
+  std::vector<std::string> chain(std::size_t i, const std::string& stop_at) const {
+    const auto& acts = doc_.scenario.actions;
+    std::vector<std::string> out;
+    for (;;) {
+      out.insert(out.begin(), acts[i].id);
+      if (!stop_at.empty() && plan_.actions[i].end_event == stop_at) break;
+      const std::string& b = plan_.actions[i].binding_predecessor;
+      const auto it = index_.find(b);
+      if (it == index_.end()) {
+        if (!b.empty()) out.insert(out.begin(), b);  // a guard
+        break;
+      }
+      if (std::find(out.begin(), out.end(), acts[it->second].id) != out.end()) break;
+      i = it->second;
+    }
+    return out;
   }
 
  private:
@@ -156,8 +210,10 @@ class Planner {
         v.state = TriggerValue::State::known;
         v.time = t.time;
         return v;
-      case Trigger::Kind::guard:
-        v.state = TriggerValue::State::unknown;
+      case Trigger::Kind::guard:  // fires at a state-dependent time: later times are relative to it
+        v.state = TriggerValue::State::known;
+        v.anchor = t.ref + ".fired";
+        v.binding = t.ref;
         return v;
       case Trigger::Kind::action: {
         const auto it = index_.find(t.ref);
@@ -170,50 +226,88 @@ class Planner {
           return v;
         }
         const auto& p = plan_.actions[it->second];
+        v.binding = t.ref;
         if (p.end) {
           v.state = TriggerValue::State::known;
           v.time = *p.end;
-          v.binding = t.ref;
+        } else if (p.end_after) {
+          v.state = TriggerValue::State::known;
+          v.anchor = p.anchor;
+          v.time = *p.end_after;
+        } else if (!p.end_event.empty()) {
+          v.state = TriggerValue::State::known;
+          v.anchor = p.end_event;
         }
         return v;
       }
       case Trigger::Kind::all: {
-        // Latest predecessor end; unknown if any is unknown.
-        TriggerValue acc;
+        // Latest predecessor end; unknown if any is unknown. Relative ends must share one
+        // event, and the absolute ones must come before its earliest time plus the offset.
+        TriggerValue acc, rel;
         acc.state = TriggerValue::State::known;
         acc.time = -kInf;
+        rel.time = -kInf;
+        bool mixed = false;
         for (const auto& a : t.args) {
           const TriggerValue x = eval(a, force);
           if (x.state == TriggerValue::State::never) return x;
           if (x.state == TriggerValue::State::pending) acc.state = TriggerValue::State::pending;
           else if (x.state == TriggerValue::State::unknown && acc.state != TriggerValue::State::pending)
             acc.state = TriggerValue::State::unknown;
-          else if (x.state == TriggerValue::State::known && x.time > acc.time) {
+          else if (x.state == TriggerValue::State::known && !x.anchor.empty()) {
+            if (!rel.anchor.empty() && rel.anchor != x.anchor) mixed = true;
+            rel.anchor = x.anchor;
+            if (x.time > rel.time) {
+              rel.time = x.time;
+              rel.binding = x.binding;
+            }
+          } else if (x.state == TriggerValue::State::known && x.time > acc.time) {
             acc.time = x.time;
             acc.binding = x.binding;
           }
         }
         if (t.args.empty()) acc.state = TriggerValue::State::never;
-        return acc;
+        if (acc.state != TriggerValue::State::known || rel.anchor.empty()) return acc;
+        if (mixed || acc.time > earliest(rel.anchor) + rel.time + 1e-9) {
+          acc.state = TriggerValue::State::unknown;
+          return acc;
+        }
+        rel.state = TriggerValue::State::known;
+        return rel;
       }
       case Trigger::Kind::any: {
         // Earliest alternative whose time is known; state-dependent ones are assumed later.
-        TriggerValue acc;
+        // Relative alternatives count only when no absolute one is known, and only when they
+        // share one event.
+        TriggerValue acc, rel;
         acc.state = TriggerValue::State::never;
         acc.time = kInf;
-        bool pending = false, unknown = false;
+        rel.time = kInf;
+        bool pending = false, unknown = false, mixed = false;
         for (const auto& a : t.args) {
           const TriggerValue x = eval(a, force);
           if (x.state == TriggerValue::State::pending) pending = true;
           if (x.state == TriggerValue::State::unknown) unknown = true;
-          if (x.state == TriggerValue::State::known && x.time < acc.time) {
+          if (x.state == TriggerValue::State::known && !x.anchor.empty()) {
+            if (!rel.anchor.empty() && rel.anchor != x.anchor) mixed = true;
+            rel.anchor = x.anchor;
+            if (x.time < rel.time) {
+              rel.time = x.time;
+              rel.binding = x.binding;
+            }
+          } else if (x.state == TriggerValue::State::known && x.time < acc.time) {
             acc.state = TriggerValue::State::known;
             acc.time = x.time;
             acc.binding = x.binding;
           }
         }
         if (pending) acc.state = TriggerValue::State::pending;
-        else if (acc.state == TriggerValue::State::never && unknown) acc.state = TriggerValue::State::unknown;
+        else if (acc.state == TriggerValue::State::never && !rel.anchor.empty()) {
+          if (mixed) return TriggerValue{};  // unknown
+          rel.state = TriggerValue::State::known;
+          return rel;
+        } else if (acc.state == TriggerValue::State::never && unknown)
+          acc.state = TriggerValue::State::unknown;
         return acc;
       }
     }
@@ -372,10 +466,15 @@ class Planner {
       p.note = "never starts";
       return;
     }
-    if (tv.state == TriggerValue::State::known) {
+    if (tv.state == TriggerValue::State::known && tv.anchor.empty()) {
       p.trigger_time = tv.time;
       p.start = tv.time + a.interval;
       p.binding_predecessor = tv.binding;
+    } else if (tv.state == TriggerValue::State::known) {
+      p.anchor = tv.anchor;
+      p.start_after = tv.time + a.interval;
+      p.binding_predecessor = tv.binding;
+      use_event(tv.anchor);
     } else {
       p.note = "start depends on state";
     }
@@ -392,19 +491,7 @@ class Planner {
                                            doc_.model.joint(a.target)->kind == JointKind::prismatic
                                        ? "position"
                                        : "angle");
-      // Latest planned end on the same target before this start, else the initial state.
-      std::optional<double> value = initial(a);
-      double latest = -kInf;
-      if (p.start) {
-        for (const auto& [end, v] : history_[a.target])
-          if (end <= *p.start + 1e-9 && end >= latest) {
-            latest = end;
-            value = v;
-          }
-      } else {
-        value.reset();
-      }
-      p.value_at_start = value;
+      p.value_at_start = value_at(a, p);
     }
     bool unreachable = false;
     std::string why;
@@ -417,9 +504,62 @@ class Planner {
       p.duration.reset();
     }
     if (p.start && p.duration) p.end = *p.start + *p.duration;
+    if (p.start_after && p.duration) p.end_after = *p.start_after + *p.duration;
     if (p.value_at_start && p.rate && p.duration) p.value_at_end = *p.value_at_start + *p.rate * *p.duration;
-    if (p.end && p.value_at_end) history_[a.target].emplace_back(*p.end, *p.value_at_end);
-    if (!p.unreachable && !p.duration && p.note.empty()) p.note = "duration depends on state";
+    if (!p.unreachable && !p.duration && (p.start || p.start_after)) {  // its end is an event of its own
+      p.end_event = a.id + ".end";
+      earliest_[p.end_event] = p.start ? *p.start : earliest(p.anchor) + *p.start_after;
+    }
+    if (!p.driven.empty()) {  // what the target's value is from here on
+      if (p.value_at_end && (p.end || p.end_after)) history_[a.target].push_back({p.end ? "" : p.anchor, p.end ? *p.end : *p.end_after, p.value_at_end});
+      else if (p.start || p.start_after) history_[a.target].push_back({p.start ? "" : p.anchor, p.start ? *p.start : *p.start_after, std::nullopt});
+    }
+    if (!p.unreachable && !p.duration && p.note.empty())
+      p.note = p.end_event.empty() ? "duration depends on state" : "duration depends on state (event " + p.end_event + ")";
+    if (!p.anchor.empty() && p.note.empty()) p.note = "after " + p.anchor + " (its time depends on state)";
+  }
+
+  double earliest(const std::string& event) const {
+    const auto it = earliest_.find(event);
+    return it == earliest_.end() ? 0.0 : it->second;
+  }
+
+  void use_event(const std::string& name) {
+    for (const PlanEvent& e : plan_.events)
+      if (e.name == name) return;
+    plan_.events.push_back({name, earliest(name), std::nullopt, {}});
+  }
+
+  // The driven target's value when the action starts: the latest mark on it that surely comes
+  // before (absolute marks, or marks after the same event), else the initial state; unknown
+  // when the order cannot be told (a mark after another event, an absolute mark that may come
+  // later than a relative start) or the latest mark is a drive with a state-dependent end.
+  std::optional<double> value_at(const Action& a, const PlannedAction& p) const {
+    if (!p.start && !p.start_after) return std::nullopt;
+    const auto it = history_.find(a.target);
+    if (it == history_.end()) return initial(a);
+    const double lb = p.start ? *p.start : earliest(p.anchor) + *p.start_after;
+    const Mark* abs_latest = nullptr;
+    const Mark* rel_latest = nullptr;
+    for (const Mark& m : it->second) {
+      if (m.anchor.empty()) {
+        if (p.start ? m.time > *p.start + 1e-9 : m.time > lb + 1e-9) {
+          if (p.start) continue;  // after this start
+          return std::nullopt;    // may be before or after a relative start
+        }
+        if (!abs_latest || m.time >= abs_latest->time) abs_latest = &m;
+      } else {
+        if (p.start || m.anchor != p.anchor) return std::nullopt;  // order unknown
+        if (m.time > *p.start_after + 1e-9) continue;
+        if (!rel_latest || m.time >= rel_latest->time) rel_latest = &m;
+      }
+    }
+    if (rel_latest) {
+      if (abs_latest && abs_latest->time > earliest(p.anchor) + rel_latest->time + 1e-9) return std::nullopt;
+      return rel_latest->value;
+    }
+    if (abs_latest) return abs_latest->value;
+    return initial(a);
   }
 
   const Document& doc_;
@@ -427,7 +567,8 @@ class Planner {
   Plan plan_;
   std::map<std::string, std::size_t> index_;
   std::vector<bool> settled_;
-  std::map<std::string, std::vector<std::pair<double, double>>> history_;
+  std::map<std::string, std::vector<Mark>> history_;
+  std::map<std::string, double> earliest_;  // each state-dependent event's earliest time [s]
 };
 
 }  // namespace
@@ -460,6 +601,9 @@ Dimension driven_dim(const std::string& driven) {
 std::string plan_text(const Plan& plan) {
   const TimeUnit tu = time_unit(plan);
   auto t = [&](const std::optional<double>& v) { return v ? fmt(*v / tu.scale, 2) : std::string("?"); };
+  auto after = [&](const std::string& anchor, const std::optional<double>& v) {
+    return v ? anchor + "+" + fmt(*v / tu.scale, 2) : std::string("?");
+  };
   std::vector<std::vector<std::string>> rows;
   rows.push_back({"id", "actor", "target", std::string("start [") + tu.name + "]", std::string("end [") + tu.name + "]",
                   std::string("duration [") + tu.name + "]", "motion", "note"});
@@ -470,8 +614,10 @@ std::string plan_text(const Plan& plan) {
       motion = a.driven + " " + show(*a.value_at_start, dd) + " -> " +
                (a.value_at_end ? show(*a.value_at_end, dd) : a.target_value ? show(*a.target_value, dd) + "?" : "?");
     }
-    rows.push_back({a.id, a.actor_kind, a.target.empty() ? "-" : a.target, a.can_start ? t(a.start) : "never",
-                    t(a.end), t(a.duration), motion, a.note});
+    const bool rel = !a.anchor.empty();
+    rows.push_back({a.id, a.actor_kind, a.target.empty() ? "-" : a.target,
+                    !a.can_start ? "never" : rel ? after(a.anchor, a.start_after) : t(a.start),
+                    rel ? after(a.anchor, a.end_after) : t(a.end), t(a.duration), motion, a.note});
   }
   std::vector<std::size_t> w(rows[0].size(), 0);
   for (const auto& r : rows)
@@ -498,11 +644,40 @@ std::string plan_text(const Plan& plan) {
     }
     out += pad(a.id, idw) + " |" + bar + "|\n";
   }
-  out += pad("", idw) + " 0" + std::string(width - 1, ' ') + t(plan.total) + " " + tu.name + "\n\n";
-  out += "total duration: " + (plan.total ? fmt(*plan.total, 2) + " s (" + fmt(*plan.total / 60, 2) + " min)" : std::string("unknown")) + "\n";
+  out += pad("", idw) + " 0" + std::string(width - 1, ' ') + t(plan.total) + " " + tu.name + "\n";
+  // After each state-dependent event: the actions planned relative to it, on their own axis.
+  for (const PlanEvent& ev : plan.events) {
+    if (!ev.span || *ev.span <= 0) continue;
+    out += "\nafter " + ev.name + " (its time depends on the state; at the earliest " + fmt(ev.earliest / tu.scale, 2) +
+           " " + tu.name + "):\n";
+    for (const auto& a : plan.actions) {
+      if (a.anchor != ev.name || !a.start_after) continue;
+      std::string bar(width, ' ');
+      const int s = std::min(width - 1, static_cast<int>(std::floor(*a.start_after / *ev.span * width)));
+      const int e = a.end_after ? static_cast<int>(std::ceil(*a.end_after / *ev.span * width)) : width;
+      for (int c = std::max(0, s); c < std::min(width, std::max(e, s + 1)); ++c) bar[static_cast<std::size_t>(c)] = a.end_after ? '#' : '?';
+      out += pad(a.id, idw) + " |" + bar + "|\n";
+    }
+    const std::string zero = " " + ev.name;
+    out += pad("", idw) + zero + std::string(static_cast<std::size_t>(std::max(1, width + 1 - static_cast<int>(zero.size()))), ' ') +
+           "+" + t(ev.span) + " " + tu.name + "\n";
+  }
+  out += "\n";
+  if (plan.total_after) {
+    out += "total duration: " + plan.total_after_event + " + " + fmt(*plan.total_after, 2) + " s (" + plan.total_after_event +
+           " depends on the state)\n";
+  } else {
+    out += "total duration: " + (plan.total ? fmt(*plan.total, 2) + " s (" + fmt(*plan.total / 60, 2) + " min)" : std::string("unknown")) + "\n";
+  }
   std::string cp;
   for (const auto& id : plan.critical_path) cp += (cp.empty() ? "" : " -> ") + id;
   out += "critical path: " + (cp.empty() ? std::string("-") : cp) + "\n";
+  for (const PlanEvent& ev : plan.events) {
+    if (ev.critical_path.empty()) continue;
+    std::string c;
+    for (const auto& id : ev.critical_path) c += (c.empty() ? "" : " -> ") + id;
+    out += "after " + ev.name + ": " + fmt(ev.span.value_or(0), 2) + " s, critical path " + c + "\n";
+  }
   return out;
 }
 
@@ -527,11 +702,20 @@ std::string plan_json(const Plan& plan) {
     j["after"] = a.binding_predecessor;
     j["unreachable"] = a.unreachable;
     j["note"] = a.note;
+    j["anchor"] = a.anchor;
+    j["start_after_s"] = opt(a.start_after);
+    j["end_after_s"] = opt(a.end_after);
+    j["end_event"] = a.end_event;
     list.push_back(j);
   }
   root["actions"] = list;
   root["total_s"] = opt(plan.total);
+  if (plan.total_after) root["total_after"] = {{"event", plan.total_after_event}, {"seconds", *plan.total_after}};
   root["critical_path"] = plan.critical_path;
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const PlanEvent& ev : plan.events)
+    events.push_back({{"event", ev.name}, {"earliest_s", ev.earliest}, {"span_s", opt(ev.span)}, {"critical_path", ev.critical_path}});
+  root["events"] = events;
   return json_text(root) + "\n";
 }
 

@@ -3,6 +3,7 @@
 // copied from the output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -121,8 +122,121 @@ stop when all done
   // `|` takes the earliest known alternative; the guard's time is unknown.
   EXPECT_DOUBLE_EQ(*p.find("B1")->start, 17);
   EXPECT_DOUBLE_EQ(*p.find("B1")->end, 20);
+  // After the guard: planned relative to its firing (at the earliest at its hold, 0 s).
   EXPECT_FALSE(p.find("C1")->start);
-  EXPECT_EQ(p.find("C1")->note, "start depends on state");
+  EXPECT_EQ(p.find("C1")->anchor, "Slack.fired");
+  EXPECT_DOUBLE_EQ(*p.find("C1")->start_after, 0);
+  EXPECT_DOUBLE_EQ(*p.find("C1")->end_after, 1);
+  EXPECT_EQ(p.find("C1")->note, "after Slack.fired (its time depends on state)");
+}
+
+// Past an action whose end depends on the state, the later ones are planned from that event:
+// A1 hauls 2 m at 1 m/min (0 .. 120 s), A2 then until a tension (its end is the event
+// A2.end, at the earliest 120 s), A3 10 s after it luffs 10 deg at 0.1 deg/s (100 s), A5
+// waits for A3 and A1 (A1's 120 s comes before A2.end + 110 s) for 20 s. A4 pays W out from a
+// length A2 left unknown: its duration is unknown too.
+TEST(Plan, LaterActionsAreRelativeToAStateDependentEnd) {
+  const LoadResult r = test::load(R"(
+body B { fixed = true  point p = [0, 0, 20] m }
+body C { mass = 1 t  shape = box(1 m, 1 m, 1 m)  point q = [0, 0, 0] m }
+multibody arm {
+  body Base { fixed = true }
+  body L { mass = 1 t  shape = box(2 m, 1 m, 1 m)  com = [1, 0, 0] m }
+  joint J1 { kind = revolute  parent = Base  child = L  axis = [0, -1, 0] }
+}
+wire W { from = B.p  to = C.q  length = 10 m  EA = 100 MN }
+action A1 { start at 0 s  do wire W rate = -1 m/min  until W.length reaches 8 m }
+action A2 { start after A1  do wire W rate = -0.1 m/min  until W.tension > 500 kN }
+action A3 { start after A2  interval 10 s  do joint J1 rate = 0.1 deg/s  until J1.angle reaches 10 deg }
+action A4 { start after A3  do wire W rate = 1 m/min  until W.length reaches 9 m }
+action A5 { start after A3 & A1  do normal  until elapsed 20 s }
+stop when all done
+)");
+  ASSERT_EQ(r.diagnostics.error_count(), 0u) << test::all_text(r);
+  const Plan p = plan_of(r);
+  const double a1 = 2.0 / (1.0 / 60), luff = 10.0 / 0.1;
+  EXPECT_DOUBLE_EQ(*p.find("A1")->end, a1);
+  const PlannedAction& A2 = *p.find("A2");
+  EXPECT_DOUBLE_EQ(*A2.start, a1);
+  EXPECT_FALSE(A2.end);
+  EXPECT_EQ(A2.end_event, "A2.end");
+  const PlannedAction& A3 = *p.find("A3");
+  EXPECT_FALSE(A3.start);
+  EXPECT_EQ(A3.anchor, "A2.end");
+  EXPECT_DOUBLE_EQ(*A3.start_after, 10);
+  EXPECT_NEAR(*A3.end_after, 10 + luff, 1e-9);
+  EXPECT_NEAR(*A3.value_at_start, 0.0, 1e-12);  // J1 untouched before
+  const PlannedAction& A4 = *p.find("A4");
+  EXPECT_EQ(A4.anchor, "A2.end");
+  EXPECT_NEAR(*A4.start_after, 10 + luff, 1e-9);
+  EXPECT_FALSE(A4.value_at_start);  // A2 left W at a length the plan cannot know
+  EXPECT_FALSE(A4.end_after);
+  EXPECT_EQ(A4.end_event, "A4.end");
+  const PlannedAction& A5 = *p.find("A5");
+  EXPECT_EQ(A5.anchor, "A2.end");
+  EXPECT_NEAR(*A5.start_after, 10 + luff, 1e-9);
+  EXPECT_NEAR(*A5.end_after, 10 + luff + 20, 1e-9);
+  EXPECT_EQ(A5.binding_predecessor, "A3");
+  // The critical path runs through the event; the total is relative to it.
+  EXPECT_EQ(p.critical_path, (std::vector<std::string>{"A1", "A2", "A3", "A5"}));
+  EXPECT_EQ(p.total_after_event, "A2.end");
+  EXPECT_NEAR(*p.total_after, 10 + luff + 20, 1e-9);
+  ASSERT_EQ(p.events.size(), 1u);
+  EXPECT_EQ(p.events[0].name, "A2.end");
+  EXPECT_DOUBLE_EQ(p.events[0].earliest, a1);
+  EXPECT_NEAR(*p.events[0].span, 10 + luff + 20, 1e-9);
+  EXPECT_EQ(p.events[0].critical_path, (std::vector<std::string>{"A2", "A3", "A5"}));
+  const std::string text = plan_text(p);
+  EXPECT_NE(text.find("A2.end+10"), std::string::npos) << text;
+  EXPECT_NE(text.find("after A2.end (its time depends on the state; at the earliest 120 s):"), std::string::npos) << text;
+  EXPECT_NE(text.find("total duration: A2.end + 130 s"), std::string::npos) << text;
+  EXPECT_NE(text.find("critical path: A1 -> A2 -> A3 -> A5"), std::string::npos) << text;
+  const auto j = nlohmann::json::parse(plan_json(p));
+  EXPECT_EQ(j["actions"][2]["anchor"], "A2.end");
+  EXPECT_DOUBLE_EQ(j["actions"][2]["start_after_s"].get<double>(), 10);
+  EXPECT_EQ(j["total_after"]["event"], "A2.end");
+  EXPECT_EQ(j["events"][0]["event"], "A2.end");
+  // `&` of the event and an absolute time after its earliest + offset cannot be placed.
+  const LoadResult late = test::load(R"(
+body B { fixed = true  point p = [0, 0, 20] m }
+body C { mass = 1 t  shape = box(1 m, 1 m, 1 m)  point q = [0, 0, 0] m }
+wire W { from = B.p  to = C.q  length = 10 m  EA = 100 MN }
+action A1 { start at 0 s  do wire W rate = -0.1 m/min  until W.tension > 500 kN }
+action A2 { start at 500 s  do normal  until elapsed 1 s }
+action A3 { start after A1 & A2  do normal  until elapsed 1 s }
+stop when all done
+)");
+  ASSERT_EQ(late.diagnostics.error_count(), 0u) << test::all_text(late);
+  const Plan q = plan_of(late);
+  EXPECT_TRUE(q.find("A3")->anchor.empty());
+  EXPECT_FALSE(q.find("A3")->start);
+  EXPECT_EQ(q.find("A3")->note, "start depends on state");
+}
+
+// Every shipped example: each planned time obeys end = start + duration, absolute or after
+// its event, and every event a time is relative to is listed with its earliest time.
+TEST(Plan, ShippedExamplesKeepTheirIdentitiesThroughEvents) {
+  for (const char* name : {"double_pendulum.scn", "two_link_arm.scn", "goliath_turnover.scn", "barge_in_waves.scn",
+                           "moored_barge_wind.scn", "sphere_heave_decay.scn"}) {
+    const LoadResult r = load_file(test::source_dir() + "/examples/" + name, test::options());
+    ASSERT_EQ(r.diagnostics.error_count(), 0u) << name << test::all_text(r);
+    const Plan p = plan_of(r);
+    for (const PlannedAction& a : p.actions) {
+      if (a.start && a.duration) EXPECT_NEAR(*a.end, *a.start + *a.duration, 1e-9) << name << " " << a.id;
+      if (!a.anchor.empty()) {
+        EXPECT_FALSE(a.start) << name << " " << a.id;
+        ASSERT_TRUE(a.start_after) << name << " " << a.id;
+        EXPECT_GE(*a.start_after, 0.0);
+        if (a.duration) EXPECT_NEAR(*a.end_after, *a.start_after + *a.duration, 1e-9) << name << " " << a.id;
+        EXPECT_TRUE(std::any_of(p.events.begin(), p.events.end(), [&](const PlanEvent& e) { return e.name == a.anchor; }))
+            << name << " " << a.id;
+      }
+      // Nothing is left without a time that follows from an earlier one.
+      if (a.can_start && !a.start && a.anchor.empty())
+        EXPECT_EQ(a.note.rfind("start depends on state", 0), 0u) << name << " " << a.id << ": " << a.note;
+    }
+    EXPECT_FALSE(p.critical_path.empty()) << name;
+  }
 }
 
 TEST(Plan, JsonAndDotOutputs) {

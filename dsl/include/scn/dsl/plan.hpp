@@ -2,7 +2,9 @@
 // Dry run without dynamics: earliest start of every action (time trigger; `&` = latest
 // predecessor end, `|` = earliest; plus the interval) and a kinematic duration estimate
 // (distance to the target over the rate), from the initial state and the planned end
-// states of earlier actions.
+// states of earlier actions. Past an event whose time depends on the state (an action's
+// end on a state condition, a guard firing) the later actions are planned relative to it:
+// start = the event + known durations and intervals (`anchor`, `start_after`, `end_after`).
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,12 +34,31 @@ struct PlannedAction {
   std::string note;                      // why something is unknown or unreachable
   bool unreachable = false;
   SourceLoc until_loc;                   // the condition the note is about
+  // Relative to a state-dependent event, when the start is not known in absolute time:
+  std::string anchor;                    // "A2.end" (an action's end), "G1.fired" (a guard)
+  std::optional<double> start_after;     // [s] after the anchor
+  std::optional<double> end_after;       // [s] after the anchor
+  std::string end_event;                 // "A2.end" when the start is known and the duration is not
+};
+
+/// The state-dependent events the plan is relative to, in order of first use.
+struct PlanEvent {
+  std::string name;          // "A2.end", "G1.fired"
+  double earliest = 0;       // [s] a lower bound of its time (the action's start; a guard's hold)
+  std::optional<double> span;  // [s] latest end of the actions planned relative to it
+  std::vector<std::string> critical_path;  // the chain after it that fixes that end
 };
 
 struct Plan {
   std::vector<PlannedAction> actions;   // in declaration order
   std::optional<double> total;          // latest known end [s]
+  /// The chain of predecessors that fixes the latest end (state-dependent events taken at
+  /// their earliest), through guards and events: A1, A2, A3 when A3 waits for A2's state end.
   std::vector<std::string> critical_path;
+  std::vector<PlanEvent> events;
+  /// When the latest end is relative to an event: that event and the time after it.
+  std::string total_after_event;
+  std::optional<double> total_after;
   const PlannedAction* find(const std::string& id) const;
 };
 
