@@ -102,7 +102,85 @@ TEST(PluginHost, EarlierFolderShadowsTheSameFileLater) {
   EXPECT_TRUE(report.ok()) << (report.errors.empty() ? "" : report.errors[0]);
   EXPECT_EQ(r.actor_origin("joint"), (copy / shipped("scn_actors").filename()).string());
   EXPECT_NE(r.force("gravity"), nullptr);
+  // Said, not silent: the later one is named as not loaded.
+  bool said = false;
+  for (const auto& w : report.warnings)
+    said = said || (w.find("'" + shipped("scn_actors").string() + "' is not loaded") != std::string::npos &&
+                    w.find("comes first on the plug-in search path") != std::string::npos);
+  EXPECT_TRUE(said);
   fs::remove_all(copy);
+}
+
+// A file that is not a library but carries a shipped library's name does not hide it: it is
+// skipped with a warning naming the library loaded instead.
+TEST(PluginHost, FileThatIsNotALibraryDoesNotShadowTheShippedOne) {
+  const fs::path dir = scn::test::scratch("plugin_fake_shadow");
+  fs::create_directories(dir);
+  const fs::path fake = dir / shipped("scn_forces").filename();
+  std::ofstream(fake) << "not a library\n";
+  Registry r;
+  const auto report = plugin::load_plugins(r, {dir, plugin_dir()});
+  EXPECT_TRUE(report.ok()) << (report.errors.empty() ? "" : report.errors[0]);
+  ASSERT_NE(r.force("gravity"), nullptr);
+  EXPECT_EQ(r.force_origin("gravity"), shipped("scn_forces").string());
+  bool said = false;
+  for (const auto& w : report.warnings)
+    said = said || (w.find("skipped '" + fake.string() + "'") != std::string::npos &&
+                    w.find("the plug-in of the same name '" + shipped("scn_forces").string() + "' is loaded") !=
+                        std::string::npos);
+  EXPECT_TRUE(said);
+  fs::remove_all(dir);
+}
+
+// A force module whose manifest is given in the test.
+class ManifestModule final : public plugin::ForceModuleKind {
+ public:
+  explicit ManifestModule(plugin::ForceModuleManifest m) : m_(std::move(m)) {}
+  const plugin::ForceModuleManifest& manifest() const override { return m_; }
+  std::unique_ptr<mbd::ForceElement> create(const mbd::World&, const std::string&, const plugin::Target&,
+                                            const plugin::Settings&, const plugin::Environment&) const override {
+    return nullptr;
+  }
+
+ private:
+  plugin::ForceModuleManifest m_;
+};
+
+std::string add_error(plugin::ForceModuleManifest m) {
+  Registry r;
+  try {
+    r.add_force(std::make_unique<ManifestModule>(std::move(m)), "test:hider");
+  } catch (const PluginError& e) {
+    EXPECT_TRUE(r.empty());  // all or nothing
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(PluginErrors, ManifestThatHidesTheLanguagesOwnNamesIsRefused) {
+  plugin::ForceModuleManifest m;
+  m.name = "hoist_load";
+  m.target = plugin::TargetKind::wire;
+  m.observables = {{"tension", plugin::dim::force, false, "", false}};
+  EXPECT_THAT(add_error(m), HasSubstr("force module 'hoist_load' of 'test:hider': observable 'tension' hides the "
+                                      "wire's own observable 'tension' (total axial force over all parts)"));
+  m.target = plugin::TargetKind::body;
+  m.observables = {{"z", plugin::dim::length, false, "", false}};
+  EXPECT_THAT(add_error(m), HasSubstr("observable 'z' hides the body's own observable 'z'"));
+  m.observables = {{"heave_load", plugin::dim::force, false, "", false}, {"heave_load", plugin::dim::force, false, "", false}};
+  EXPECT_THAT(add_error(m), HasSubstr("observable 'heave_load' is declared twice"));
+  m.observables.clear();
+  plugin::SettingSpec target;
+  target.name = "target";
+  m.settings = {target};
+  EXPECT_THAT(add_error(m), HasSubstr("setting 'target' hides the language's own `target`"));
+  plugin::SettingSpec k;
+  k.name = "stiffness";
+  m.settings = {k, k};
+  EXPECT_THAT(add_error(m), HasSubstr("setting 'stiffness' is declared twice"));
+  m.settings = {k};
+  m.observables = {{"heave_load", plugin::dim::force, false, "", false}};
+  EXPECT_EQ(add_error(m), "(no error)");  // names of its own are fine
 }
 
 TEST(PluginErrors, FileNotFoundSaysWhereItLooked) {

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <set>
+#include <map>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
@@ -53,7 +53,7 @@ std::vector<fs::path> search_path(const std::vector<fs::path>& extra) {
 
 std::vector<Candidate> discover(const std::vector<fs::path>& dirs) {
   std::vector<Candidate> out;
-  std::set<std::string> seen;  // file names: an earlier folder shadows a later one
+  std::map<std::string, fs::path> first;  // file name => the plug-in loaded under it (earlier folders win)
   for (const auto& dir : dirs) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
@@ -66,11 +66,14 @@ std::vector<Candidate> discover(const std::vector<fs::path>& dirs) {
     }
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
-      if (!seen.insert(f.filename().string()).second) continue;
       Candidate c;
       c.file = normal(f);
       c.problem = examine(c.file);
       c.is_plugin = c.problem.empty();
+      if (c.is_plugin) {  // a file that is not a plug-in does not hide one of its name
+        const auto [it, fresh] = first.emplace(f.filename().string(), c.file);
+        if (!fresh) c.shadowed_by = it->second;
+      }
       out.push_back(std::move(c));
     }
   }
@@ -80,9 +83,19 @@ std::vector<Candidate> discover(const std::vector<fs::path>& dirs) {
 LoadReport load_plugins(Registry& registry, const std::vector<fs::path>& dirs) {
   LoadReport report;
   registry.set_searched(dirs);
-  for (const auto& c : discover(dirs)) {
+  const std::vector<Candidate> found = discover(dirs);
+  for (const auto& c : found) {
     if (!c.is_plugin) {
-      report.warnings.push_back("skipped '" + c.file.string() + "': " + c.problem);
+      std::string w = "skipped '" + c.file.string() + "': " + c.problem;
+      for (const auto& o : found)
+        if (o.is_plugin && o.shadowed_by.empty() && o.file.filename() == c.file.filename())
+          w += "; the plug-in of the same name '" + o.file.string() + "' is loaded";
+      report.warnings.push_back(w);
+      continue;
+    }
+    if (!c.shadowed_by.empty()) {
+      report.warnings.push_back("'" + c.file.string() + "' is not loaded: '" + c.shadowed_by.string() +
+                                "' has the same file name and comes first on the plug-in search path");
       continue;
     }
     try {

@@ -4,6 +4,7 @@
 
 #include "scn/plugin/host.hpp"
 #include "scn/plugin/abi_tag.hpp"
+#include "scn/plugin/observables.hpp"
 
 #include <algorithm>
 #include <map>
@@ -142,6 +143,33 @@ class Staging final : public Registrar {
   }
 };
 
+// A manifest may not hide what the language already gives: a force module's `target` (the
+// language reads it before any setting), a setting or observable declared twice, or an
+// observable with the name of one its target kind has of its own (the intrinsic one would win
+// and the plug-in's value would never be read).
+void check_manifest(const std::string& origin, const char* what, const std::string& name, TargetKind target,
+                    const std::vector<SettingSpec>& settings, const std::vector<ObservableSpec>& observables,
+                    bool is_force) {
+  const std::string who = std::string(what) + " '" + name + "' of '" + origin + "'";
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    if (is_force && settings[i].name == "target")
+      throw PluginError(who + ": setting 'target' hides the language's own `target` (the entity the module acts on); "
+                              "rename the setting");
+    for (std::size_t k = 0; k < i; ++k)
+      if (settings[k].name == settings[i].name)
+        throw PluginError(who + ": setting '" + settings[i].name + "' is declared twice; declare each setting once");
+  }
+  for (std::size_t i = 0; i < observables.size(); ++i) {
+    if (const IntrinsicObservable* o = find_intrinsic(target, observables[i].name))
+      throw PluginError(who + ": observable '" + observables[i].name + "' hides the " + to_string(target) +
+                        "'s own observable '" + o->spec.name + "' (" + o->spec.description +
+                        "), which the language reads first; rename it");
+    for (std::size_t k = 0; k < i; ++k)
+      if (observables[k].name == observables[i].name)
+        throw PluginError(who + ": observable '" + observables[i].name + "' is declared twice; declare each observable once");
+  }
+}
+
 std::string names_of(const auto& map) {
   std::string out;
   for (const auto& [k, v] : map) out += (out.empty() ? "" : ", ") + k;
@@ -178,8 +206,16 @@ struct Registry::Impl {
                           "\nremove one of them from the plug-in search path, or rename the kind in one");
       seen[name] = origin;
     };
-    for (const auto& k : st.actors) check(k->manifest().name, "actor kind", actors, seen_a);
-    for (const auto& k : st.forces) check(k->manifest().name, "force module", forces, seen_f);
+    for (const auto& k : st.actors) {
+      const ActorManifest& m = k->manifest();
+      check(m.name, "actor kind", actors, seen_a);
+      check_manifest(origin, "actor kind", m.name, m.target, m.settings, m.observables, false);
+    }
+    for (const auto& k : st.forces) {
+      const ForceModuleManifest& m = k->manifest();
+      check(m.name, "force module", forces, seen_f);
+      check_manifest(origin, "force module", m.name, m.target, m.settings, m.observables, true);
+    }
     for (auto& k : st.actors) {
       ActorManifest m = k->manifest();
       const std::string name = m.name;

@@ -23,6 +23,9 @@ struct Candidate {
   std::filesystem::path file;
   bool is_plugin = false;   // exports both entry points
   std::string problem;      // why it is not a plug-in (empty when it is)
+  /// A plug-in of the same file name in an earlier folder, which is loaded instead of this
+  /// one (empty: none). A file that is not a plug-in never shadows a later one.
+  std::filesystem::path shadowed_by;
 };
 
 /// Shared libraries (*.so) in the folders, read with boost::dll::library_info (no dlopen).
@@ -35,7 +38,7 @@ std::string examine(const std::filesystem::path& file);
 struct LoadReport {
   std::vector<std::filesystem::path> loaded;
   std::vector<std::string> errors;    // a plug-in that could not be loaded (ABI, duplicates, ...)
-  std::vector<std::string> warnings;  // a shared library in a plug-in folder that is not a plug-in
+  std::vector<std::string> warnings;  // a shared library in a plug-in folder that is not a plug-in; a shadowed one
   bool ok() const { return errors.empty(); }
 };
 
