@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -272,6 +273,127 @@ TEST(CliRobust, InvalidValueStopsRunAtItsPosition) {
   EXPECT_NE(r.err.find(where), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("nothing was run"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(scratch() / "o"));
+}
+
+// A CSV column by name: the rows' values (time first).
+std::vector<std::vector<double>> csv_rows(const fs::path& file, std::vector<std::string>& names) {
+  std::istringstream in(slurp(file));
+  std::string line;
+  std::getline(in, line);
+  for (std::istringstream h(line); std::getline(h, line, ',');) names.push_back(line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (std::istringstream c(line); std::getline(c, line, ',');) row.push_back(std::atof(line.c_str()));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// A 1 t box dropped 0.2 m onto a stiff contact (four corners of 1e8 N/m: ω = √(4e8 / 1000) =
+// 632 rad/s) with a semi-implicit Euler step of 3.5 ms: ωh = 2.2, beyond the method's
+// stability limit ωh < 2, so every bounce gives energy back. Nothing drives it, so its mechanical
+// energy may not grow: the run stops where it grows by more than m (g · 10 m + ½ (10 m/s)²)
+// = 148 kJ, exits 1 as a failed run, and keeps and flags what it had until the last good step.
+TEST(CliRobust, DivergingStiffContactStopsTheRun) {
+  const fs::path f = write("bounce.scn", R"(
+gravity = [0, 0, -9.80665] m/s^2
+integrator semi_implicit_euler { step = 3.5 ms }
+body Block { mass = 1000 kg  shape = box(2 m, 2 m, 1 m) }
+force gravity G { }
+force contact C { target = Block  with = ground  stiffness = 1e8 N/m }
+init {
+  statics = off
+  Block.position = [0, 0, 0.7] m
+}
+action Settle { start at 0 s  do normal  until elapsed 60 s }
+)");
+  const fs::path out = scratch() / "o";
+  const CliRun r = run("run -q " + f.string() + " -o " + out.string() + " --record 0.0035");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("the run diverged: the mechanical energy grew by"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("reduce the step"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(j["end_reason"], "diverged");
+  EXPECT_FALSE(j["ok"].get<bool>());
+  ASSERT_TRUE(j.contains("diverged"));
+  const double t_bad = j["diverged"]["time"], t_good = j["diverged"]["last_good"];
+  EXPECT_LT(t_good, t_bad);
+  EXPECT_NEAR(t_bad - t_good, 0.0035, 1e-9);  // one step
+  EXPECT_LT(t_bad, 60.0);
+  EXPECT_DOUBLE_EQ(j["end_time"].get<double>(), t_good);
+  // The times in the message are the summary's.
+  char bad[64], good[64];  // messages print 9 significant digits
+  std::snprintf(bad, sizeof bad, "t = %.9g s: the run diverged", t_bad);
+  std::snprintf(good, sizeof good, "kept up to t = %.9g s", t_good);
+  EXPECT_NE(r.err.find(bad), std::string::npos) << r.err << " / " << bad;
+  EXPECT_NE(r.err.find(good), std::string::npos) << r.err << " / " << good;
+  // The kept series ends at the last good step, and nothing in it is beyond the bound: the
+  // energy m (½ v_z² + g z) − E0 stays below the bound at every row.
+  std::vector<std::string> names;
+  const auto rows = csv_rows(out / "timeseries.csv", names);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_NEAR(rows.back()[0], t_good, 1e-9);
+  const auto col = [&](const std::string& n) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  const std::size_t z = col("Block.z");
+  ASSERT_LT(z, names.size());
+  double z_max = 0;
+  for (const auto& row : rows) z_max = std::max(z_max, row[z]);
+  const double g = 9.80665, bound = 1000 * (g * 10 + 50);
+  EXPECT_LT(1000 * g * (z_max - 0.7), bound);  // at the top of a bounce v_z = 0
+}
+
+// Exit 3 from a drive at its capacity. A 10 t boom, its centre of mass 5 m out, luffed from
+// the horizontal at 0.1 deg/s: at constant rate the drive's torque is the static moment
+// m g d cos θ = 10 000 · 9.80665 · 5 · cos(0.01°) = 490.3 kN.m, beyond max_torque = 100 kN.m at
+// the first check (one poll, 0.1 s): the action fails, the drive holds, the run goes on to
+// its end, `failed_actions` names it and `scn run` exits 3. A winch whose max_line_pull is
+// below the weight it hangs (20 t: 196 kN against 150 kN) fails the same way.
+TEST(CliRobust, DriveAtItsCapacityFailsTheActionAndExits3) {
+  const fs::path f = write("capacity.scn", R"(
+gravity = [0, 0, -9.80665] m/s^2
+integrator rk4 { step = 10 ms }
+multibody crane {
+  body Base { fixed = true }
+  body Boom { mass = 10 t  shape = box(10 m, 1 m, 1 m)  com = [5, 0, 0] m }
+  joint Luff { kind = revolute  parent = Base  child = Boom  axis = [0, -1, 0]  max_torque = 100 kN.m }
+}
+body Gantry { fixed = true  point sheave = [0, 20, 30] m }
+body Block { mass = 20 t  shape = box(2 m, 2 m, 2 m)  point lug = [0, 0, 1] m }
+wire W { from = Gantry.sheave  to = Block.lug  length = 10 m  EA = 1000 MN  max_line_pull = 150 kN }
+force gravity G { }
+action Raise { start at 0 s  do joint Luff rate = 0.1 deg/s  until Luff.angle reaches 10 deg }
+action Hoist { start at 0 s  do wire W rate = -1 m/min  until W.length reaches 5 m }
+)");
+  const fs::path out = scratch() / "o";
+  const CliRun r = run("run -q " + f.string() + " -o " + out.string());
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("scn: action Raise failed: its drive exceeded max_torque at t = 0.100 s"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scn: action Hoist failed: its drive exceeded max_line_pull at t = 0.100 s"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_TRUE(j["ok"].get<bool>());
+  EXPECT_EQ(j["failed_actions"], nlohmann::json::array({"Raise", "Hoist"}));
+  const double g = 9.80665;
+  for (const auto& a : j["actions"]) {
+    ASSERT_TRUE(a.contains("drive_reports")) << a.dump();
+    const auto& d = a["drive_reports"][0];
+    EXPECT_TRUE(d["failed"].get<bool>());
+    EXPECT_NEAR(d["time"].get<double>(), 0.1, 1e-9);
+    EXPECT_DOUBLE_EQ(a["end"].get<double>(), 0.1);  // ended at the check that found it
+    if (a["id"] == "Raise") {
+      EXPECT_EQ(d["what"], "max_torque");
+      EXPECT_DOUBLE_EQ(d["capacity"].get<double>(), 100e3);
+      const double moment = 10e3 * g * 5 * std::cos(0.1 * 0.1 * M_PI / 180);
+      EXPECT_NEAR(std::abs(d["value"].get<double>()), moment, 1e-6 * moment);
+    } else {
+      EXPECT_EQ(d["what"], "max_line_pull");
+      EXPECT_DOUBLE_EQ(d["capacity"].get<double>(), 150e3);
+      EXPECT_GT(d["value"].get<double>(), 150e3);
+      EXPECT_NEAR(d["value"].get<double>(), 20e3 * g, 0.05 * 20e3 * g);  // the weight, plus the start's jerk
+    }
+  }
 }
 
 // <prefix>/bin/scn reads <prefix>/share/scn/stdlib and nothing else (not the source tree it
