@@ -232,7 +232,7 @@ action Hold { start at 0 s  do normal  until elapsed 10 s }
   double max_t = -1e300, t_of_max = 0, last_t = 0;
   while (std::getline(csv, line)) {
     std::vector<double> cells;
-    for (std::istringstream c(line); std::getline(c, line, ',');) cells.push_back(std::stod(line));
+    for (std::istringstream c(line); std::getline(c, line, ',');) cells.push_back(std::atof(line.c_str()));  // actor phases read as 0
     ASSERT_TRUE(std::isfinite(cells[col]));
     if (cells[col] > max_t) max_t = cells[col], t_of_max = cells[0];
     last_t = cells[0];
