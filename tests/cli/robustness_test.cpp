@@ -328,12 +328,14 @@ action Settle { start at 0 s  do normal  until elapsed 60 s }
   std::snprintf(good, sizeof good, "kept up to t = %.9g s", t_good);
   EXPECT_NE(r.err.find(bad), std::string::npos) << r.err << " / " << bad;
   EXPECT_NE(r.err.find(good), std::string::npos) << r.err << " / " << good;
-  // The kept series ends at the last good step, and nothing in it is beyond the bound: the
+  // The kept series ends by the last good step, and nothing in it is beyond the bound: the
   // energy m (½ v_z² + g z) − E0 stays below the bound at every row.
   std::vector<std::string> names;
   const auto rows = csv_rows(out / "timeseries.csv", names);
   ASSERT_FALSE(rows.empty());
-  EXPECT_NEAR(rows.back()[0], t_good, 1e-9);
+  // The last sample is the last one due (every 3.5 ms) at or before the last good step.
+  EXPECT_LE(rows.back()[0], t_good + 1e-9);
+  EXPECT_GT(rows.back()[0], t_good - 0.0035 - 1e-9);
   const auto col = [&](const std::string& n) {
     return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
   };
@@ -347,8 +349,8 @@ action Settle { start at 0 s  do normal  until elapsed 60 s }
 
 // Exit 3 from a drive at its capacity. A 10 t boom, its centre of mass 5 m out, luffed from
 // the horizontal at 0.1 deg/s: at constant rate the drive's torque is the static moment
-// m g d cos θ = 10 000 · 9.80665 · 5 · cos(0.01°) = 490.3 kN.m, beyond max_torque = 100 kN.m at
-// the first check (one poll, 0.1 s): the action fails, the drive holds, the run goes on to
+// m g d = 10 000 · 9.80665 · 5 = 490.3 kN.m, beyond max_torque = 100 kN.m at the drive's
+// first evaluation, when the action starts (t = 0): the action fails, the drive holds, the run goes on to
 // its end, `failed_actions` names it and `scn run` exits 3. A winch whose max_line_pull is
 // below the weight it hangs (20 t: 196 kN against 150 kN) fails the same way.
 TEST(CliRobust, DriveAtItsCapacityFailsTheActionAndExits3) {
@@ -370,8 +372,8 @@ action Hoist { start at 0 s  do wire W rate = -1 m/min  until W.length reaches 5
   const fs::path out = scratch() / "o";
   const CliRun r = run("run -q " + f.string() + " -o " + out.string());
   EXPECT_EQ(r.code, 3) << r.out << r.err;
-  EXPECT_NE(r.err.find("scn: action Raise failed: its drive exceeded max_torque at t = 0.100 s"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("scn: action Hoist failed: its drive exceeded max_line_pull at t = 0.100 s"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scn: action Raise failed: its drive exceeded max_torque at t = 0.000 s"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scn: action Hoist failed: its drive exceeded max_line_pull at t = 0.000 s"), std::string::npos) << r.err;
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_TRUE(j["ok"].get<bool>());
   EXPECT_EQ(j["failed_actions"], nlohmann::json::array({"Raise", "Hoist"}));
@@ -380,8 +382,8 @@ action Hoist { start at 0 s  do wire W rate = -1 m/min  until W.length reaches 5
     ASSERT_TRUE(a.contains("drive_reports")) << a.dump();
     const auto& d = a["drive_reports"][0];
     EXPECT_TRUE(d["failed"].get<bool>());
-    EXPECT_NEAR(d["time"].get<double>(), 0.1, 1e-9);
-    EXPECT_DOUBLE_EQ(a["end"].get<double>(), 0.1);  // ended at the check that found it
+    EXPECT_NEAR(d["time"].get<double>(), 0.0, 1e-9);
+    EXPECT_DOUBLE_EQ(a["end"].get<double>(), 0.0);  // ended when it found it
     if (a["id"] == "Raise") {
       EXPECT_EQ(d["what"], "max_torque");
       EXPECT_DOUBLE_EQ(d["capacity"].get<double>(), 100e3);

@@ -206,16 +206,16 @@ TEST(SweepCli, BadValuesNameTheParamAndDimension) {
 
 TEST(SweepCli, FailingCaseIsRecordedAndTheSweepGoesOn) {
   const std::string dir = unique_dir();
-  // The statics off: the case must fail in the dynamics (NaN), not before them.
+  // The statics off: the case must fail in the dynamics (it diverges), not before them.
   std::string text = test::hoist_scenario();
   text.replace(text.find("init {"), 6, "init {\n  statics = off");
   write(dir + "/hoist.scn", text);
-  // 0.001 kg on a 500 MN wire: far too stiff for a 10 ms step, the state becomes NaN.
+  // 0.001 kg on a 500 MN wire: far too stiff for a 10 ms step, the run diverges.
   const Result r = scn(dir, "sweep " + dir + "/hoist.scn -o " + dir + "/sw -q -j 1 --list 'mass=0.001 kg,50 t'");
   EXPECT_EQ(r.code, 1) << r.out;
   const auto j = nlohmann::json::parse(read(dir + "/sw/sweep.json"));
   EXPECT_EQ(j["cases"][0]["status"], "failed");
-  EXPECT_NE(j["cases"][0]["reason"].get<std::string>().find("NaN"), std::string::npos) << j["cases"][0].dump();
+  EXPECT_NE(j["cases"][0]["reason"].get<std::string>().find("diverged"), std::string::npos) << j["cases"][0].dump();
   EXPECT_EQ(j["cases"][0]["passed"], false);
   EXPECT_EQ(j["cases"][1]["status"], "ok");
   EXPECT_EQ(j["counts"]["failed"], 1);

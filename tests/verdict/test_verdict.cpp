@@ -490,7 +490,8 @@ TEST(Verdict, BodiesCollide) {
 
 // ---------------------------------------------------------------------------------------
 // Built-in warnings with nothing declared: a guard that fires, a tension over the MBL, a
-// body whose speed jumps between steps.
+// body whose speed jumps between steps (200 N on 1 kg: 2 m/s in a 10 ms step, 20 g; 20 m/s
+// at the end, within the run's divergence bound of 100 m/s).
 TEST(Verdict, BuiltInWarnings) {
   const Outcome r = run("warnings", R"(
 gravity = [0, 0, -9.80665] m/s^2
@@ -501,8 +502,8 @@ body Pebble { mass = 1 kg  shape = sphere(0.1 m) }
 init { Block.position = [0, 0, 0] m  statics = off  Pebble.position = [50, 0, 0] m }
 wire S1 { from = Hook.eye  to = Block.lug  length = 9 m  EA = 90 MN  MBL = 50 kN }
 force gravity G { }
-action Kick { start at 0.5 s  do body Pebble force = [1e5, 0, 0] N  until elapsed 0.1 s }
-guard Heavy when S1.tension > 60 kN hold 0.2 s
+action Kick { start at 0.5 s  do body Pebble force = [200, 0, 0] N  until elapsed 0.1 s }
+guard Heavy when S1.tension > 60 kN hold 0.05 s
 action After { start after Heavy  do normal  until elapsed 0.1 s }
 stop when all done
 )");
