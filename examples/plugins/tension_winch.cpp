@@ -25,7 +25,6 @@ ActorManifest winch_manifest() {
       quantity("gain", d::velocity / d::force).default_value(1e-6).min(0.0)
           .describe("pay-out rate per newton of excess tension"),
   };
-  m.observables = {observable("tension", d::force, "axial force"), observable("length", d::length)};
   return m;
 }
 
