@@ -8,3 +8,16 @@ if(TARGET scn)
   target_compile_definitions(cli_tests PRIVATE SCN_CLI_PATH="$<TARGET_FILE:scn>")
   add_dependencies(cli_tests scn)
 endif()
+
+# The first 20 s of every shipped example through the CLI (exit 0, results written). Under
+# the sanitizers this is what runs of the examples (the whole runs are release-only there:
+# tests/support/include/scn_test/results.hpp).
+if(TARGET scn)
+  file(GLOB scn_examples RELATIVE "${PROJECT_SOURCE_DIR}/examples" CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*.scn")
+  foreach(example IN LISTS scn_examples)
+    get_filename_component(stem "${example}" NAME_WE)
+    add_test(NAME example_start.${stem}
+             COMMAND scn run "${PROJECT_SOURCE_DIR}/examples/${example}" --until 20 -q
+                     -o "${CMAKE_CURRENT_BINARY_DIR}/example_start/${stem}")
+  endforeach()
+endif()

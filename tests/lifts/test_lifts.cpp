@@ -19,10 +19,13 @@
 #include "scn/plugin/registry.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
+#include "scn_test/results.hpp"
 #include "scn_test/shipped.hpp"
 
 
 using namespace scn;
+using test::action;
+using test::Series;
 namespace fs = std::filesystem;
 
 namespace {
@@ -210,36 +213,6 @@ TEST(LiftsWireActor, RateAndLineRateTogetherOrNeitherIsAnError) {
   }
 }
 
-// Columns of timeseries.csv by name.
-struct Series {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  explicit Series(const fs::path& file) {
-    std::ifstream f(file);
-    std::string line;
-    std::getline(f, line);
-    std::stringstream hs(line);
-    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
-    while (std::getline(f, line)) {
-      std::vector<double> v;
-      std::stringstream ls(line);
-      for (std::string c; std::getline(ls, c, ',');) v.push_back(std::atof(c.c_str()));
-      rows.push_back(v);
-    }
-  }
-  std::size_t col(const std::string& n) const {
-    const auto it = std::find(names.begin(), names.end(), n);
-    if (it == names.end()) throw std::runtime_error("no column " + n);
-    return static_cast<std::size_t>(it - names.begin());
-  }
-};
-
-const runtime::ActionResult& action(const runtime::RunResult& r, const std::string& id) {
-  auto it = std::find_if(r.actions.begin(), r.actions.end(), [&](const auto& a) { return a.id == id; });
-  if (it == r.actions.end()) throw std::runtime_error("no action " + id);
-  return *it;
-}
-
 double latest_end(const runtime::RunResult& r, std::initializer_list<const char*> ids) {
   double t = -1;
   for (const char* id : ids) t = std::max(t, action(r, id).end);
@@ -266,6 +239,7 @@ TEST(LiftsExamples, GoliathTurnoverLintsCleanAndPlansItsTimeline) {
 }
 
 TEST(LiftsExamples, GoliathTurnoverSectionFiveTwo) {
+  SCN_TEST_FULL_RUN();
   Shipped shipped;
   const dsl::LoadResult loaded = shipped.load_example("goliath_turnover.scn");
   ASSERT_EQ(loaded.diagnostics.error_count(), 0u) << test::diagnostics(loaded);

@@ -15,52 +15,19 @@
 #include <sstream>
 
 #include "scn/dsl/plan.hpp"
+#include "scn_test/results.hpp"
 #include "scn_test/shipped.hpp"
 
 using namespace scn;
+using test::action;
+using test::Series;
+using test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
 
 constexpr double kG = 9.80665;
 constexpr double kPi = 3.14159265358979323846;
-
-// Columns of timeseries.csv by name.
-struct Series {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  explicit Series(const fs::path& file) {
-    std::ifstream f(file);
-    std::string line;
-    std::getline(f, line);
-    std::stringstream hs(line);
-    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
-    while (std::getline(f, line)) {
-      std::vector<double> v;
-      std::stringstream ls(line);
-      for (std::string c; std::getline(ls, c, ',');) v.push_back(std::atof(c.c_str()));
-      rows.push_back(v);
-    }
-  }
-  std::size_t col(const std::string& n) const {
-    const auto it = std::find(names.begin(), names.end(), n);
-    if (it == names.end()) throw std::runtime_error("no column " + n);
-    return static_cast<std::size_t>(it - names.begin());
-  }
-};
-
-std::string read_all(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-const runtime::ActionResult& action(const runtime::RunResult& r, const std::string& id) {
-  auto it = std::find_if(r.actions.begin(), r.actions.end(), [&](const auto& a) { return a.id == id; });
-  if (it == r.actions.end()) throw std::runtime_error("no action " + id);
-  return *it;
-}
 
 int firings(const runtime::RunResult& r, const std::string& guard) {
   for (const auto& [g, n] : r.guard_firings)
@@ -202,6 +169,7 @@ TandemRun& tandem_run() {
 }
 
 TEST(TandemLift, SectionFiveThree) {
+  SCN_TEST_FULL_RUN();
   TandemRun& run = tandem_run();
   const runtime::RunResult& r = run.result;
   ASSERT_TRUE(run.statics_converged);
@@ -287,6 +255,7 @@ TEST(TandemLift, SectionFiveThree) {
 }
 
 TEST(TandemLift, SameBytesTwice) {
+  SCN_TEST_FULL_RUN();
   TandemRun& first = tandem_run();
   ASSERT_TRUE(first.result.ok);
   test::Shipped shipped;
@@ -298,7 +267,7 @@ TEST(TandemLift, SameBytesTwice) {
   o.record_interval = 1.0;
   ASSERT_TRUE(sim.run(o).ok);
   for (const char* f : {"timeseries.csv", "events.jsonl", "summary.json"}) {
-    const std::string a = read_all(first.out / f), b = read_all(out / f);
+    const std::string a = slurp(first.out / f), b = slurp(out / f);
     EXPECT_FALSE(a.empty()) << f;
     EXPECT_TRUE(a == b) << f << " differs between two runs";
   }

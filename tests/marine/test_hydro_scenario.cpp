@@ -24,18 +24,12 @@
 #include "scn_test/shipped.hpp"
 
 using namespace scn;
+using test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
 
 using test::Shipped;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 // One column of timeseries.csv, with the time column.
 void column(const fs::path& csv, const std::string& name, std::vector<double>& t, std::vector<double>& y) {

@@ -11,9 +11,13 @@
 #include <sstream>
 
 #include "scn/dsl/plan.hpp"
+#include "scn_test/results.hpp"
 #include "scn_test/shipped.hpp"
 
 using namespace scn;
+using test::action;
+using test::Series;
+using test::slurp;
 using test::Shipped;
 using test::source_dir;
 namespace fs = std::filesystem;
@@ -46,41 +50,6 @@ ExampleRun run_example(const std::string& name, double record) {
   return r;
 }
 
-const runtime::ActionResult& action(const runtime::RunResult& r, const std::string& id) {
-  auto it = std::find_if(r.actions.begin(), r.actions.end(), [&](const auto& a) { return a.id == id; });
-  if (it == r.actions.end()) throw std::runtime_error("no action " + id);
-  return *it;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// Columns of timeseries.csv by name.
-struct Series {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  explicit Series(const fs::path& file) {
-    std::ifstream f(file);
-    std::string line;
-    std::getline(f, line);
-    std::stringstream hs(line);
-    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
-    while (std::getline(f, line)) {
-      std::vector<double> v;
-      std::stringstream ls(line);
-      for (std::string c; std::getline(ls, c, ',');) v.push_back(std::atof(c.c_str()));
-      rows.push_back(v);
-    }
-  }
-  std::size_t col(const std::string& n) const {
-    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
-  }
-};
-
 }  // namespace
 
 TEST(Examples, DoublePendulumSectionFiveOne) {
@@ -110,6 +79,7 @@ TEST(Examples, DoublePendulumSectionFiveOne) {
 }
 
 TEST(Examples, TableThreeTwoLinkArm) {
+  SCN_TEST_FULL_RUN();
   const ExampleRun r = run_example("two_link_arm.scn", 10.0);
   ASSERT_TRUE(r.result.ok) << r.result.error;
   const double m = 60.0;

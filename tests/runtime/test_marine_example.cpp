@@ -21,6 +21,7 @@
 #include "scn/plugin/registry.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
+#include "scn_test/results.hpp"
 #include "scn_test/shipped.hpp"
 
 
@@ -120,6 +121,7 @@ std::map<std::string, std::vector<double>> columns(const fs::path& file) {
 // body origin 1 m below the level: ρ L B T = m) and stays on lines that carry tension below
 // their breaking load.
 TEST(MooredBargeExample, RidesTheWavesOnItsLines) {
+  SCN_TEST_FULL_RUN();
   const test::Shipped shipped;
   dsl::LoadOptions lo = shipped.options();
   lo.overrides = {{"duration", "3 min"}};

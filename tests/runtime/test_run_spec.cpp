@@ -14,9 +14,11 @@
 
 #include "scn/dsl/plan.hpp"
 #include "scn/plugin/observables.hpp"
+#include "scn_test/results.hpp"
 #include "scn_test/shipped.hpp"
 
 using namespace scn;
+using test::Series;
 using test::Shipped;
 using test::source_dir;
 namespace fs = std::filesystem;
@@ -53,32 +55,6 @@ RunOut run_text(const std::string& name, const std::string& text, double record 
   EXPECT_TRUE(out.result.ok) << out.result.error;
   return out;
 }
-
-/// timeseries.csv by column name.
-struct Series {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  explicit Series(const fs::path& p) {
-    std::ifstream f(p);
-    std::string line, cell;
-    std::getline(f, line);
-    std::stringstream h(line);
-    while (std::getline(h, cell, ',')) names.push_back(cell);
-    while (std::getline(f, line)) {
-      std::stringstream r(line);
-      std::vector<double> row;
-      while (std::getline(r, cell, ',')) row.push_back(std::atof(cell.c_str()));
-      rows.push_back(row);
-    }
-  }
-  std::size_t col(const std::string& n) const {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return i;
-    ADD_FAILURE() << "no column " << n;
-    return 0;
-  }
-  double last(const std::string& n) const { return rows.back()[col(n)]; }
-};
 
 // A 2 m link of 100 kg (centre of mass at 1 m) on a revolute joint, held horizontal by the
 // drive: the effort is the static moment m g d.

@@ -15,11 +15,14 @@
 #include "scn/dsl/manifests.hpp"
 #include "scn/runtime/compile.hpp"
 #include "scn/runtime/simulation.hpp"
+#include "scn_test/results.hpp"
 #include "scn_test/scratch.hpp"
 
 #include <hdf5.h>
 
 using namespace scn;
+using test::action;
+using test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
@@ -129,20 +132,6 @@ dsl::LoadResult load(const std::string& path, const dsl::LoadOptions& o = {}) {
   auto r = dsl::load_file(path, opt);
   EXPECT_EQ(r.diagnostics.error_count(), 0u) << path;
   return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-const runtime::ActionResult& action(const runtime::RunResult& r, const std::string& id) {
-  for (const auto& a : r.actions) {
-    if (a.id == id) return a;
-  }
-  throw std::runtime_error("no action " + id);
 }
 
 }  // namespace

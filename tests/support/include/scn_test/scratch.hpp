@@ -1,10 +1,12 @@
 #pragma once
-// Paths every test needs: the source tree, and a scratch folder of its own.
+// Paths every test needs: the source tree, a scratch folder of its own, a file's bytes.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <system_error>
 
@@ -28,6 +30,14 @@ inline fs::path scratch(const std::string& name) {
   fs::remove_all(p, ec);
   fs::create_directories(p);
   return p;
+}
+
+/// A file's bytes ("" when it cannot be read).
+inline std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
 }
 
 }  // namespace scn::test
