@@ -130,7 +130,7 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
   out << "  " << std::left << std::setw(12) << "action" << std::setw(15) << "outcome" << std::right << std::setw(12)
       << "start [s]" << std::setw(12) << "end [s]" << "\n";
   for (const auto& a : r.actions) {
-    out << "  " << std::left << std::setw(12) << a.id << std::setw(15) << scenario::to_string(a.outcome) << std::right
+    out << "  " << std::left << std::setw(12) << a.id << std::setw(15) << a.outcome_text() << std::right
         << std::setw(12) << (a.start >= 0 ? seconds_text(a.start) : "-") << std::setw(12)
         << (a.end >= 0 ? seconds_text(a.end) : "-") << "\n";
   }

@@ -191,6 +191,7 @@ auto set_all_done = [](auto& ctx) {
   const x3::rule<name##_id, type> name = label;
 
 SCN_RULE(ident, ast::Ident, "identifier")
+SCN_RULE(block_name, ast::Ident, "name")
 SCN_RULE(name_str, std::string, "name")
 SCN_RULE(free_name, std::string, "name")
 SCN_RULE(string_text, std::string, "string")
@@ -261,6 +262,11 @@ SCN_RULE(statement, ast::Statement, "statement")
 const auto name_str_def = name_chars;
 const auto free_name_def = x3::lexeme[!keyword >> name_chars];
 const auto ident_def = x3::raw[x3::lexeme[!keyword >> x3::char_("a-zA-Z_") >> *idchar]][set_name];
+// A block's names: identifiers, or an instance's dotted names (`clearance GC1.girder Block`;
+// the resolver allows dots only where a body of an instance is meant).
+const auto block_name_def =
+    x3::raw[x3::lexeme[!keyword >> x3::char_("a-zA-Z_") >> *idchar >> *('.' >> x3::char_("a-zA-Z_") >> *idchar)]]
+           [set_name];
 const auto string_text_def = x3::lexeme['"' >> *(x3::char_ - '"' - x3::eol) > '"'];
 const auto string_lit_def = string_text[set_text];
 const auto dotted_text_def = x3::raw[x3::lexeme[name_chars >> *('.' >> name_chars)]];
@@ -301,7 +307,7 @@ const auto property_def = ref >> '=' > expr;
 const auto point_decl_def = kw("point") > ident > '=' > expr;
 const auto item_def = point_decl | property | block;
 const auto block_close_def = x3::lit('}');
-const auto block_def = ident >> *ident >> '{' > nest[*item] > block_close;
+const auto block_def = ident >> *block_name >> '{' > nest[*item] > block_close;
 
 const auto import_target_def =
     (string_text >> x3::attr(std::string())) | (x3::attr(std::string()) >> dotted_text);
@@ -347,7 +353,7 @@ const auto statement_def = import_stmt | named_value | template_decl | instance_
                            action_decl | guard_decl | stop_decl | env_block | property | block;
 
 // Two lists: one BOOST_SPIRIT_DEFINE takes at most 64 rules.
-BOOST_SPIRIT_DEFINE(number_value, actor_kind, action_names)
+BOOST_SPIRIT_DEFINE(number_value, actor_kind, action_names, block_name)
 BOOST_SPIRIT_DEFINE(ident, name_str, free_name, string_text, string_lit, dotted_text, unit_text, unit_suffix, number, ref, all_done, call,
                     vector, primary, factor, unary_minus, unary_elapsed, unary_not, mul_tail, term,
                     add_tail, arith, rel_tail, relation, not_expr, and_tail, and_expr, or_tail,

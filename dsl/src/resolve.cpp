@@ -2305,6 +2305,22 @@ void Resolver::resolve() {
       }
     }
   apply_overrides();
+  // A block's names are plain, except a clearance's, which may name an instance's body.
+  std::function<void(int, const ast::Block&)> plain_names = [&](int file, const ast::Block& b) {
+    if (b.kind.name != "clearance")
+      for (const auto& n : b.names)
+        if (n.name.find('.') != std::string::npos)
+          diags_.error("L01", loc(file, n), "'" + n.name + "': the names of a '" + b.kind.name + "' block have no dots",
+                       "dotted names (a body of an instance, GC1.girder) are for clearance blocks");
+    for (const auto& item : b.items)
+      if (const auto* nb = boost::get<x3::forward_ast<ast::Block>>(&item)) plain_names(file, nb->get());
+  };
+  for (const auto& u : units_files_)
+    for (const auto& st : u.ast.statements) {
+      if (const auto* b = boost::get<ast::Block>(&st)) plain_names(u.file, *b);
+      if (const auto* t = boost::get<ast::TemplateDecl>(&st))
+        for (const auto& b : t->body) plain_names(u.file, b);
+    }
   // Pass 2: the model. Joints are read after bodies only for their references, so one pass.
   std::vector<std::pair<int, const ast::Block*>> inits;
   for (const auto& u : units_files_)

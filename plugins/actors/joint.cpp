@@ -113,7 +113,8 @@ class MotionBehaviour final : public ActorBehaviour {
     limit_stop_ = false;
     if (target_) rate = *target_ >= q0 ? std::abs(rate_) : -std::abs(rate_);
     // The limit in the direction of motion stops the drive when it comes before the target.
-    const double limit = rate >= 0.0 ? hi : lo;
+    // At rate 0 the drive holds the joint (a brake) and no limit is in its way.
+    const double limit = rate > 0.0 ? hi : rate < 0.0 ? lo : std::numeric_limits<double>::quiet_NaN();
     if (std::isfinite(limit) && (!stop || (rate >= 0.0 ? *stop > limit : *stop < limit))) {
       stop = limit;
       limit_stop_ = true;
@@ -231,6 +232,9 @@ class JointKind final : public ActorKind {
     g.bandwidth = number_or_default(m_.settings, s, "bandwidth");
     std::optional<double> tgt;
     if (s.has("target")) tgt = s.number("target");
+    if (tgt && s.number("rate") == 0.0)
+      throw SettingError("joint actor: rate 0 never reaches target " + format_coordinate(*tgt, revolute) +
+                         ": give the rate to move at, or drop the target to hold the joint");
     const bool release = s.has("at_end") && s.get("at_end").text == "release";
     const bool servo = s.has("mode") && s.get("mode").text == "servo";
     if (!servo) {

@@ -336,7 +336,7 @@ RunResult Simulation::run(const RunOptions& o) {
   for (const ActionResult& a : res.actions) {
     J ja = {{"id", a.id},
             {"title", a.title},
-            {"outcome", scenario::to_string(a.outcome)},
+            {"outcome", a.outcome_text()},
             {"start", a.start >= 0 ? J(a.start) : J(nullptr)},
             {"end", a.end >= 0 ? J(a.end) : J(nullptr)}};
     if (a.failed) ja["failed"] = true;

@@ -372,6 +372,9 @@ action Hoist { start at 0 s  do wire W rate = -1 m/min  until W.length reaches 5
   const fs::path out = scratch() / "o";
   const CliRun r = run("run -q " + f.string() + " -o " + out.string());
   EXPECT_EQ(r.code, 3) << r.out << r.err;
+  // The action table says so too (it had said `done`).
+  EXPECT_NE(r.out.find("\n  Raise       failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  Hoist       failed"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("scn: action Raise failed: its drive exceeded max_torque at t = 0.000 s"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("scn: action Hoist failed: its drive exceeded max_line_pull at t = 0.000 s"), std::string::npos) << r.err;
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
@@ -382,6 +385,7 @@ action Hoist { start at 0 s  do wire W rate = -1 m/min  until W.length reaches 5
     ASSERT_TRUE(a.contains("drive_reports")) << a.dump();
     const auto& d = a["drive_reports"][0];
     EXPECT_TRUE(d["failed"].get<bool>());
+    EXPECT_EQ(a["outcome"], "failed");
     EXPECT_NEAR(d["time"].get<double>(), 0.0, 1e-9);
     EXPECT_DOUBLE_EQ(a["end"].get<double>(), 0.0);  // ended when it found it
     if (a["id"] == "Raise") {

@@ -148,6 +148,43 @@ TEST(MotionDrive, TorqueAboveCapacityStopsTheDriveAndFails) {
   EXPECT_NEAR(w.joint_position(0, 0), 0.1 * reps[0].time, 1e-12);
 }
 
+// Rate 0 is a brake: a trolley on a 45° incline (limits ±5 m, the case that had ended the
+// action at once as a "limit stop") is held where it stands for as long as the action runs,
+// the drive carrying the weight's component along the rail, m g / √2. A target at rate 0 is
+// a setting error.
+TEST(MotionDrive, RateZeroHoldsTheJointUntilTheActionEnds) {
+  const double m = 5000.0;
+  auto spec = one_body("t", JointType::prismatic, Vec3(1.0, 0.0, -1.0).normalized(), m);
+  spec.joints[0].lower = -5.0;
+  spec.joints[0].upper = 5.0;
+  mbd::World w;
+  w.add_multibody(mbd::Model(spec));
+  add(w, "gravity", "G", {}, {});
+  Settings s;
+  s.set("rate", num(0.0));
+  auto beh = registry().create_actor("joint", w, joint_target(), s);
+  Eigen::VectorXd x = w.initial_state();
+  x(0) = 1.0;
+  Driver d(w, x);
+  const double t_done = d.run(*beh, 0.01, 20.0);
+  EXPECT_GE(t_done, 20.0 - 1e-9);  // check() never ended it
+  EXPECT_FALSE(beh->check(d.c));
+  EXPECT_EQ(w.joint_position(0, 0), 1.0);
+  EXPECT_EQ(w.joint_velocity(0, 0), 0.0);
+  EXPECT_NEAR(std::abs(w.joint_effort(0, 0)), m * g0 / std::sqrt(2.0), 1e-9 * m * g0);
+  EXPECT_FALSE(beh->end_time().has_value());
+  beh->end(d.c, false);
+  EXPECT_TRUE(beh->reports().empty());
+
+  s.set("target", num(3.0));
+  try {
+    (void)registry().create_actor("joint", w, joint_target(), s);
+    FAIL() << "a target at rate 0 was accepted";
+  } catch (const plugin::CreateError& e) {
+    EXPECT_NE(std::string(e.what()).find("rate 0 never reaches target"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MotionDrive, RateAboveCapacityIsASettingError) {
   auto spec = hanging_pendulum(1.0, 1.0, 0.0);
   spec.joints[0].max_rate = 0.05;

@@ -475,6 +475,19 @@ TEST(Verdict, ClearanceKept) {
   EXPECT_EQ(c->status, "PASS");
 }
 
+// The same fall against the deck of an instance, named with its dots.
+TEST(Verdict, ClearanceToABodyOfAnInstance) {
+  std::string text = replace(kFall, "DURATION", "0.8");
+  text = replace(text, "body Quay { fixed = true  shape = box(20 m, 20 m, 2 m) }",
+                 "template quay() { body deck { fixed = true  shape = box(20 m, 20 m, 2 m) } }\ninstance Q = quay()");
+  text = replace(text, "clearance Block Quay", "clearance Block Q.deck");
+  const Outcome r = run("clear_instance", text);
+  const auto* c = r.check("clearance", "Block - Q.deck");
+  ASSERT_NE(c, nullptr);
+  EXPECT_NEAR(c->value, 5 - 0.5 * kG * 0.8 * 0.8, 1e-6);
+  EXPECT_EQ(c->status, "PASS");
+}
+
 TEST(Verdict, BodiesCollide) {
   // The block passes through the quay: the bound is |z| − 2 m, deepest (−2 m) when the two
   // centres meet, at t = √(2·7 m/g).
@@ -639,6 +652,10 @@ body Block { mass = 50 t  shape = box(2 m, 2 m, 2 m)  point hook = [0, 0, 1] m }
   EXPECT_NE(diags("two", "lift { }\nlift { }").find("[L03]"), std::string::npos);
   EXPECT_NE(diags("daf", "lift { DAF = 0.9 }").find("[L07]"), std::string::npos);
   EXPECT_NE(diags("clear", "lift { clearance Block { min = 1 m } }").find("names two bodies"), std::string::npos);
+  EXPECT_NE(diags("clear_dot", "lift { clearance Block Crane.top { min = 1 m } }").find("undefined body 'Crane.top'"),
+            std::string::npos);
+  EXPECT_NE(diags("dotted", "body Crane.x { mass = 1 t }").find("the names of a 'body' block have no dots"),
+            std::string::npos);
   EXPECT_NE(diags("sf", "wire W1 { from = Crane.top  to = Block.hook  length = 20 m  EA = 1 MN  MBL = 2 MN  safety_factr = 3 }")
                 .find("did you mean 'safety_factor'"), std::string::npos);
   EXPECT_EQ(diags("ok", "wire W1 { from = Crane.top  to = Block.hook  length = 20 m  EA = 1 MN  SWL = 50 tf }\n"

@@ -26,6 +26,7 @@
 #include "scn/runtime/run_spec.hpp"
 #include "scn/runtime/statics_step.hpp"
 #include "scn/runtime/verdict.hpp"
+#include "scn/scenario/host.hpp"
 
 namespace scn::runtime {
 
@@ -66,6 +67,9 @@ struct ActionResult {
   /// `actions[].drive_reports`); `failed` when one of them stopped the drive.
   std::vector<plugin::DriveReport> drive_reports;
   bool failed = false;
+  /// What the action table and summary.json's `outcome` say: "failed" for an action whose
+  /// drive stopped at a capacity (it ended, and its successors started), else the outcome.
+  const char* outcome_text() const { return failed ? "failed" : scenario::to_string(outcome); }
 };
 
 struct WireResult {
