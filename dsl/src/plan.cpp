@@ -110,6 +110,11 @@ class Planner {
         tail = i;
       }
     }
+    for (const PlannedAction& p : plan_.actions) {
+      const bool anchors = !p.end_event.empty() && std::any_of(plan_.actions.begin(), plan_.actions.end(),
+                                                                [&](const PlannedAction& q) { return q.anchor == p.end_event; });
+      if (!p.end && !p.end_after && !anchors) plan_.open_ended.push_back(p.id);
+    }
     if (tail != acts.size()) {
       plan_.critical_path = chain(tail, "");
       if (!plan_.actions[tail].end) {
@@ -669,6 +674,11 @@ std::string plan_text(const Plan& plan) {
   } else {
     out += "total duration: " + (plan.total ? fmt(*plan.total, 2) + " s (" + fmt(*plan.total / 60, 2) + " min)" : std::string("unknown")) + "\n";
   }
+  if (!plan.open_ended.empty()) {
+    std::string ids;
+    for (const auto& id : plan.open_ended) ids += (ids.empty() ? "" : ", ") + id;
+    out += "  at least: the ends of " + ids + " are not known before the run (state conditions)\n";
+  }
   std::string cp;
   for (const auto& id : plan.critical_path) cp += (cp.empty() ? "" : " -> ") + id;
   out += "critical path: " + (cp.empty() ? std::string("-") : cp) + "\n";
@@ -711,6 +721,7 @@ std::string plan_json(const Plan& plan) {
   root["actions"] = list;
   root["total_s"] = opt(plan.total);
   if (plan.total_after) root["total_after"] = {{"event", plan.total_after_event}, {"seconds", *plan.total_after}};
+  root["open_ended"] = plan.open_ended;
   root["critical_path"] = plan.critical_path;
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   for (const PlanEvent& ev : plan.events)

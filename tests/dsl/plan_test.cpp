@@ -244,6 +244,43 @@ TEST(Plan, ShippedExamplesKeepTheirIdentitiesThroughEvents) {
   }
 }
 
+// Five hoists that each stop on a tension, and a last action after all five: no end is known,
+// not even after one event, so the total is a lower bound and says which ends are open.
+TEST(Plan, EndsOnSeveralStatesMakeTheTotalALowerBound) {
+  const LoadResult r = test::load(R"(
+body B { fixed = true  point p = [0, 0, 20] m }
+body C { mass = 1 t  shape = box(1 m, 1 m, 1 m)  point q = [0, 0, 0] m }
+wire W1 { from = B.p  to = C.q  length = 10 m  EA = 100 MN }
+wire W2 { from = B.p  to = C.q  length = 10 m  EA = 100 MN }
+action D { start at 0 s  do wire W1 rate = 1 m/min  until W1.length reaches 12 m }
+action P1 { start after D  do wire W1 rate = 1 m/min  until W1.tension < 1 kN }
+action P2 { start after D  do wire W2 rate = 1 m/min  until W2.tension < 1 kN }
+action Landed { start after P1 & P2  do normal  until elapsed 1 min }
+action A { start after D  interval 10 s  do normal  until elapsed 5 s }
+stop when all done
+)");
+  ASSERT_EQ(r.diagnostics.error_count(), 0u) << test::all_text(r);
+  const Plan p = plan_of(r);
+  EXPECT_DOUBLE_EQ(*p.total, 135.0);  // D 120 s, then A: 10 s + 5 s
+  EXPECT_EQ(p.open_ended, (std::vector<std::string>{"P1", "P2", "Landed"}));
+  const std::string text = plan_text(p);
+  EXPECT_NE(text.find("total duration: 135 s"), std::string::npos) << text;
+  EXPECT_NE(text.find("at least: the ends of P1, P2, Landed are not known before the run"), std::string::npos) << text;
+  const auto j = nlohmann::json::parse(plan_json(p));
+  EXPECT_EQ(j["open_ended"], nlohmann::json::array({"P1", "P2", "Landed"}));
+  // One state end that later actions are planned after is not open: the total is relative.
+  const LoadResult one = test::load(R"(
+body B { fixed = true  point p = [0, 0, 20] m }
+body C { mass = 1 t  shape = box(1 m, 1 m, 1 m)  point q = [0, 0, 0] m }
+wire W1 { from = B.p  to = C.q  length = 10 m  EA = 100 MN }
+action P1 { start at 0 s  do wire W1 rate = 1 m/min  until W1.tension < 1 kN }
+action Landed { start after P1  do normal  until elapsed 1 min }
+stop when all done
+)");
+  ASSERT_EQ(one.diagnostics.error_count(), 0u) << test::all_text(one);
+  EXPECT_TRUE(plan_of(one).open_ended.empty());
+}
+
 TEST(Plan, JsonAndDotOutputs) {
   const LoadResult r = load_file(test::source_dir() + "/examples/two_link_arm.scn", test::options());
   const Plan p = plan_of(r);

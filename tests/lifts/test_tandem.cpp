@@ -238,6 +238,21 @@ TEST(TandemLift, SectionFiveThree) {
     EXPECT_NEAR(row[cG2], G * W, 0.01 * W) << "t = " << row[ct];
   }
 
+  // The braked trolleys stay where the statics left them (exactly: a held coordinate), so the
+  // wind across the dock moves the block by the slings' swing only, under half a metre.
+  const std::size_t ct1 = s.col("GC1.upper_traverse.position"), ct2 = s.col("GC2.upper_traverse.position");
+  for (const auto& row : s.rows) {
+    EXPECT_EQ(row[ct1], s.rows.front()[ct1]) << "t = " << row[ct];
+    EXPECT_EQ(row[ct2], s.rows.front()[ct2]) << "t = " << row[ct];
+    EXPECT_NEAR(row[cy], s.rows.front()[cy], 0.5) << "t = " << row[ct];
+  }
+  // The load stays clear of the boom over it (the declared clearance).
+  const auto clear = std::find_if(r.verdict.checks.begin(), r.verdict.checks.end(),
+                                  [](const auto& c) { return c.name == "clearance"; });
+  ASSERT_NE(clear, r.verdict.checks.end());
+  EXPECT_EQ(clear->subject, "Block - FC.boom");
+  EXPECT_GT(clear->value, 3.0);
+
   // Carried 65 m into the dock and set down on the keel blocks (z = −8 m + 12 m).
   const auto& last = s.rows.back();
   EXPECT_NEAR(last[cx], -43.0 + 65.0, 1.0);

@@ -59,6 +59,10 @@ struct Plan {
   /// When the latest end is relative to an event: that event and the time after it.
   std::string total_after_event;
   std::optional<double> total_after;
+  /// Actions whose end is not known even relative to one event, and that no later action is
+  /// planned after (they end on the state, or wait for several such ends): the total is then
+  /// a lower bound.
+  std::vector<std::string> open_ended;
   const PlannedAction* find(const std::string& id) const;
 };
 
