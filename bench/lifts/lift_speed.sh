@@ -1,20 +1,27 @@
 #!/usr/bin/env bash
-# Speed against real time of the section 5.3 tandem lift (examples/floating_tandem_lift.scn)
-# on one core, with the profile `scn run` writes to timing.json (dynamics — the integrator with
-# every force —, DEVS and scenario, recording) and the statics' time; then one more run under
-# `perf record` (when perf is there and allowed) that splits the run's samples by where they
-# fall: hydro (the hydrostatic module: the wetted box), mooring (catenary), wind, contact (the
-# support module), the other forces (gravity, damper, wires), the multibody dynamics and
-# integrator, DEVS and the scenario, recording.
-#   bash bench/lifts/tandem_speed.sh [RUNS] [RECORD]   (defaults: 3 runs, 1 s sampling)
+# Speed against real time of a shipped lift on one core, with the profile `scn run` writes to
+# timing.json (dynamics — the integrator with every force —, DEVS and scenario, recording) and
+# the statics' time; then one more run under `perf record` (when perf is there and allowed)
+# that splits the run's samples by where they fall: hydro (the hydrostatic module), mooring
+# (catenary), wind, contact (the support module), the other forces (gravity, damper, wires),
+# the multibody dynamics and integrator, DEVS and the scenario, recording.
+#   bash bench/lifts/lift_speed.sh EXAMPLE [RUNS] [RECORD]   (defaults: 3 runs, 1 s sampling)
+#   EXAMPLE: goliath_turnover (section 5.2, goal 200x) or floating_tandem_lift (5.3, goal 100x)
 # Uses build/release/cli/scn (or $SCN); prints one line per run, the best speed, the split.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 scn="${SCN:-$root/build/release/cli/scn}"
-runs="${1:-3}"
-record="${2:-1 s}"
-example="$root/examples/floating_tandem_lift.scn"
-work="$(mktemp -d /tmp/scn-tandem-bench.XXXXXX)"
+name="${1:?usage: lift_speed.sh goliath_turnover|floating_tandem_lift [RUNS] [RECORD]}"
+runs="${2:-3}"
+record="${3:-1 s}"
+case "$name" in
+  goliath_turnover) goal=200 ;;
+  floating_tandem_lift) goal=100 ;;
+  *) goal="" ;;
+esac
+example="$root/examples/$name.scn"
+[ -f "$example" ] || { echo "lift_speed.sh: no example $example" >&2; exit 2; }
+work="$(mktemp -d /tmp/scn-lift-bench.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
 best=0
 for i in $(seq 1 "$runs"); do
@@ -32,7 +39,7 @@ PY
   speed=${line%% *}
   best=$(python3 -c "print(max($best, $speed))")
 done
-echo "floating_tandem_lift: best ${best}x real time (goal >= 100x)"
+echo "$name: best ${best}x real time${goal:+ (goal >= ${goal}x)}"
 
 if ! command -v perf > /dev/null; then echo "perf not found: no split by module"; exit 0; fi
 if ! taskset -c 0 perf record -q -F 997 -o "$work/perf.data" -- "$scn" run "$example" -o "$work/out" -q \
@@ -46,7 +53,7 @@ import re, sys
 rules = [
     ("mooring (catenary)", "libscn_marine", r"Mooring|[Cc]atenary|Lumped"),
     ("wind", "libscn_marine", r"Wind"),
-    ("hydro (hydrostatic: wetted box)", "libscn_marine", r"."),
+    ("hydro (hydrostatic)", "libscn_marine", r"."),
     ("contact (support)", "libscn_forces", r"Support"),
     ("other forces (gravity, damper, wires)", None, r"Gravity|Damper|BodyLoad|Wire::|ForceAccumulator|libscn_forces"),
     ("DEVS and scenario", None, r"devs::|scenario::|Host::|Actor|Guard|Condition|libscn_actors"),
