@@ -11,6 +11,7 @@
 #include <scn/solve/integrator.hpp>
 
 #include "bem.hpp"
+#include "scn_test/settings.hpp"
 
 SCN_PLUGIN_DECLARE_STATIC(scn_marine);
 
@@ -58,24 +59,6 @@ class OneWave final : public plugin::WaveField {
   std::vector<Component> c_;
 };
 
-Settings::Value text(const std::string& s) {
-  Settings::Value v;
-  v.kind = plugin::ValueKind::symbol;
-  v.text = s;
-  return v;
-}
-Settings::Value word(const std::string& s) {
-  Settings::Value v;
-  v.kind = plugin::ValueKind::symbol;
-  v.text = s;
-  return v;
-}
-Settings::Value num(double x) {
-  Settings::Value v;
-  v.number = x;
-  return v;
-}
-
 /// The sphere as a free body: user-frame origin at the BEM reference point (the still-water
 /// level at equilibrium), centre of mass 2 m below it as in the file, mass ρ∇.
 struct Float {
@@ -108,7 +91,7 @@ struct Float {
     t.kind = plugin::TargetKind::body;
     t.name = "sphere";
     t.body = {0, 0};
-    s.set("file", text(SCN_SPHERE_H5));
+    s.set("file", sym(SCN_SPHERE_H5));
     hydro = &world.add_force(registry().create_force("hydrodynamic", world, "hydro", t, s, env));
     sys = std::make_unique<solve::WorldSystem>(world);
   }
@@ -204,8 +187,8 @@ TEST(Hydrodynamic, ResponseIndependentOfTheIntegratorStep) {
 TEST(Hydrodynamic, KernelSourcesAgree) {
   REQUIRE_SPHERE();
   Settings s_damp, s_ss;
-  s_damp.set("kernel", word("damping"));
-  s_ss.set("radiation", word("state_space"));
+  s_damp.set("kernel", sym("damping"));
+  s_ss.set("radiation", sym("state_space"));
   Float a{Settings{}}, b{s_damp}, c{s_ss};
   EXPECT_GT(c.world.nz(), 0);
   const auto za = heave(a, "rk4", 0.01, 15.0, 0.25);
@@ -223,7 +206,7 @@ TEST(Hydrodynamic, ResetRepeatsTheRun) {
   REQUIRE_SPHERE();
   for (const char* mode : {"convolution", "state_space"}) {
     Settings s;
-    s.set("radiation", word(mode));
+    s.set("radiation", sym(mode));
     Float f{s};
     solve::IntegratorOptions o;
     o.step = 0.01;
@@ -283,7 +266,7 @@ TEST(Hydrodynamic, ClearErrors) {
   mbd::World w;
   const plugin::Environment env;
   Settings s;
-  s.set("file", text("/nonexistent/x.h5"));
+  s.set("file", sym("/nonexistent/x.h5"));
   try {
     (void)registry().create_force("hydrodynamic", w, "hydro", t, s, env);
     FAIL();
@@ -302,7 +285,7 @@ TEST(Hydrodynamic, ClearErrors) {
     double dynamic_pressure(const plugin::Point3&, double) const override { return 0; }
   };
   sea.sea.waves = std::make_shared<Sideways>();
-  s.set("file", text(SCN_SPHERE_H5));
+  s.set("file", sym(SCN_SPHERE_H5));
   try {
     (void)registry().create_force("hydrodynamic", w, "hydro", t, s, sea);
     FAIL();

@@ -194,12 +194,12 @@ TEST(LumpedLine, EnergyDoesNotGrowInAnUndampedFreeOscillation) {
 plugin::Settings lumped_chain(const Vec3& anchor, int n) {
   plugin::Settings s;
   s.set("fairlead", point({0, 0}, Vec3::Zero()));
-  s.set("anchor", vec3(anchor.x(), anchor.y(), anchor.z()));
+  s.set("anchor", vec(anchor));
   s.set("length", num(600.0));
   s.set("mass_per_length", num(115.0));
   s.set("diameter", num(0.1));
   s.set("EA", num(5e8));
-  s.set("model", word("lumped"));
+  s.set("model", sym("lumped"));
   s.set("segments", num(n));
   return s;
 }
@@ -248,10 +248,10 @@ TEST(LumpedMooringModule, RejectsSettingsItCannotUse) {
   s.set("seabed_friction", num(0.5));
   fails(s, "frictionless");
   s = lumped_chain(Vec3(-540, 0, -100), 20);
-  s.set("model", word("catenary"));
+  s.set("model", sym("catenary"));
   fails(s, "applies to 'model = lumped'");
   s = lumped_chain(Vec3(-540, 0, -100), 20);
-  s.set("model", word("spline"));
+  s.set("model", sym("spline"));
   fails(s, "expected one of catenary, lumped");
 }
 

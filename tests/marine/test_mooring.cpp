@@ -252,7 +252,7 @@ void add(mbd::World& w, const std::string& module, const std::string& name, cons
 plugin::Settings chain(const Vec3& fairlead, const Vec3& anchor, double L = 600.0) {
   plugin::Settings s;
   s.set("fairlead", point({0, 0}, fairlead));
-  s.set("anchor", vec3(anchor.x(), anchor.y(), anchor.z()));
+  s.set("anchor", vec(anchor));
   s.set("length", num(L));
   s.set("weight", num(1000.0));
   s.set("EA", num(5e8));
@@ -406,7 +406,7 @@ TEST(MooringModule, MeanOffsetInSteadyWindIsWindForceOverMooringStiffness) {
   moor_pair(w, X, Z);
   plugin::Settings ws;
   ws.set("speed", num(U));
-  ws.set("profile", word("power_law"));
+  ws.set("profile", sym("power_law"));
   ws.set("exponent", num(0.0));  // the same speed at every height
   ws.set("area", num(A));
   add(w, "wind", "W", body_target({0, 0}), ws);

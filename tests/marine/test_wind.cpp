@@ -161,7 +161,7 @@ plugin::Settings steady(double U, double heading) {
   plugin::Settings s;
   s.set("speed", num(U));
   s.set("heading", num(heading));
-  s.set("profile", word("power_law"));
+  s.set("profile", sym("power_law"));
   s.set("exponent", num(0.0));
   return s;
 }
@@ -218,7 +218,7 @@ TEST(WindModule, WindFromTheEnvironmentIsTheSameField) {
   env.air.wind = env::make_wind_field(spec);
   env.air.density = 1.2;
   plugin::Settings area;
-  area.set("size", vec3(10.0, 5.0, 8.0));
+  area.set("size", vec(mbd::Vec3(10.0, 5.0, 8.0)));
   Plate a(Vec3::Zero()), b(Vec3::Zero());  // no shape size in the model: the size setting
   a.w.add_force(marine_registry().create_force("wind", a.w, "W", body_target({0, 0}), area, env));
   plugin::Settings own = area;

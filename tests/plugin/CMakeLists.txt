@@ -32,7 +32,7 @@ add_dependencies(scn_plugin_tests scn_actors scn_forces ${broken_libs})
 # Motion drives and winch ramps, on the static builds of the shipped actor kinds.
 scn_add_test(scn_drive_tests
   SOURCES test_drives.cpp
-  DEPS scn_plugin scn_actors_static scn_forces_static scn_solve scn_mbd)
+  DEPS scn_test_scratch scn_plugin scn_actors_static scn_forces_static scn_solve scn_mbd)
 target_compile_options(scn_drive_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)
 target_compile_definitions(scn_drive_tests PRIVATE
   SCN_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugins"

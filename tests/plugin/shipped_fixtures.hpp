@@ -9,6 +9,7 @@
 #include <scn/solve/integrator.hpp>
 #include <scn/solve/system.hpp>
 
+#include "scn_test/settings.hpp"
 #include "test_support.hpp"
 
 SCN_PLUGIN_DECLARE_STATIC(scn_actors);
@@ -30,55 +31,6 @@ inline plugin::Registry& registry() {
   return r;
 }
 
-inline plugin::Settings::Value num(double v) {
-  plugin::Settings::Value x;
-  x.number = v;
-  return x;
-}
-inline plugin::Settings::Value sym(std::string text) {
-  plugin::Settings::Value x;
-  x.kind = plugin::ValueKind::symbol;
-  x.text = std::move(text);
-  return x;
-}
-inline plugin::Settings::Value vec(const mbd::Vec3& v) {
-  plugin::Settings::Value x;
-  x.kind = plugin::ValueKind::vector3;
-  x.vector = {v.x(), v.y(), v.z()};
-  return x;
-}
-/// Body.point: a point of body b at p (its user frame).
-inline plugin::Settings::Value point(mbd::BodyRef b, const mbd::Vec3& p) {
-  plugin::Settings::Value x;
-  x.kind = plugin::ValueKind::reference;
-  x.point.body = b;
-  x.point.position = {p.x(), p.y(), p.z()};
-  x.body = b;
-  return x;
-}
-inline plugin::Settings::Value body_ref(mbd::BodyRef b, std::string text) {
-  plugin::Settings::Value x;
-  x.kind = plugin::ValueKind::reference;
-  x.body = b;
-  x.text = std::move(text);
-  return x;
-}
-inline plugin::Target body_target(mbd::BodyRef b, std::string name = "B") {
-  plugin::Target t;
-  t.kind = plugin::TargetKind::body;
-  t.body = b;
-  t.name = std::move(name);
-  return t;
-}
-/// Joint 0 of multibody 0, named J1.
-inline plugin::Target joint_target() {
-  plugin::Target t;
-  t.kind = plugin::TargetKind::joint;
-  t.multibody = 0;
-  t.joint = 0;
-  t.name = "J1";
-  return t;
-}
 /// A force module of the shipped plug-ins, created and added to the world.
 inline void add(mbd::World& w, const std::string& module, const std::string& name, const plugin::Target& t,
                 const plugin::Settings& s) {
