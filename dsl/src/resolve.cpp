@@ -1209,9 +1209,11 @@ void Resolver::body_block(int file, const ast::Block& b, const Scope& scope, con
     if (s.kind == ShapeKind::sphere) s.size = {v.args[0].si, v.args[0].si, v.args[0].si};
   };
   bool has_mass = false, mass_given = false;
+  std::optional<Vec3> shape_centre;
   Capacities caps{name, TargetKind::body, {}, body.loc};
   properties(diags_, file, b,
-             with_names({"mass", "density", "com", "inertia", "products", "shape", "display", "fixed"}, plugin::body_capacities()),
+             with_names({"mass", "density", "com", "inertia", "products", "shape", "shape_centre", "display", "fixed"},
+                        plugin::body_capacities()),
              "body '" + name + "'", [&](const std::string& key, const ast::Property& p) {
                if (capacity(file, p, key, plugin::body_capacities(), scope, caps)) return;
                mass_given = mass_given || key == "mass" || key == "density";
@@ -1225,6 +1227,9 @@ void Resolver::body_block(int file, const ast::Block& b, const Scope& scope, con
                  mass_loc = v.loc;
                } else if (key == "com") {
                  if (expect_vector(v, 3, d::length, "com")) body.com = {v.items[0], v.items[1], v.items[2]};
+               } else if (key == "shape_centre") {
+                 if (expect_vector(v, 3, d::length, "shape_centre"))
+                   shape_centre = Vec3{v.items[0], v.items[1], v.items[2]};
                } else if (key == "inertia") {
                  inertia_loc = v.loc;
                  if (expect_vector(v, 3, d::inertia, "inertia")) diag = Vec3{v.items[0], v.items[1], v.items[2]};
@@ -1243,6 +1248,7 @@ void Resolver::body_block(int file, const ast::Block& b, const Scope& scope, con
                }
              });
   if (!caps.settings.empty()) doc_.model.capacities.push_back(std::move(caps));
+  body.shape_centre = shape_centre.value_or(body.com);  // the shape sits on the COM unless told
   for (const auto& item : b.items) {
     if (const auto* pt = boost::get<ast::PointDecl>(&item)) {
       const SourceLoc pat = loc(file, pt->name);

@@ -92,14 +92,14 @@ class ContactModule final : public ForceModuleKind {
         throw SettingError(who + ": body '" + t.name + "' has no box shape; give 'contact_point = Body.point'");
       const mbd::Vec3 h = 0.5 * shape.size;
       for (int i = 0; i < 8; ++i)
-        points.emplace_back((i & 1 ? 1 : -1) * h.x(), (i & 2 ? 1 : -1) * h.y(), (i & 4 ? 1 : -1) * h.z());
+        points.emplace_back(shape.centre + mbd::Vec3((i & 1 ? 1 : -1) * h.x(), (i & 2 ? 1 : -1) * h.y(), (i & 4 ? 1 : -1) * h.z()));
     }
     const Settings::Value& with = s.get("with");
     mbd::BodyRef support = with.body;
     double top = 0.0;
     if (!support.is_ground()) {
       const mbd::Shape& shape = w.model(support.multibody).shape(support.body);
-      if (shape.kind == mbd::Shape::Kind::box) top = 0.5 * shape.size.z();
+      if (shape.kind == mbd::Shape::Kind::box) top = shape.centre.z() + 0.5 * shape.size.z();
     }
     Contact::Params p;
     p.k = s.number("stiffness");

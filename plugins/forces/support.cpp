@@ -58,6 +58,7 @@ struct Face {
 
 struct Shape {
   bool disc = false;   // cylinder: faces ±z are discs of `radius`
+  Vec3 centre = Vec3::Zero();  // in the body's frame (its shape_centre); faces and grids are about it
   Vec3 half = Vec3::Zero();
   double radius = 0;
   std::vector<Face> faces;
@@ -156,7 +157,7 @@ class Support final : public mbd::ForceElement, public ObservableSource {
   }
 
   // The largest depth any point of the body's shape can have below the plane.
-  [[nodiscard]] double deepest(const Frame& f, const mbd::Mat3& Rb, const Vec3& ob) const {
+  [[nodiscard]] double deepest(const Frame& f, const mbd::Mat3& Rb, const Vec3& oc) const {
     const Vec3 n_b = Rb.transpose() * f.n;
     double reach = 0.0;
     if (shape_.disc) {
@@ -164,7 +165,7 @@ class Support final : public mbd::ForceElement, public ObservableSource {
     } else {
       for (int k = 0; k < 3; ++k) reach += shape_.half[k] * std::abs(n_b[k]);
     }
-    return (f.O - ob).dot(f.n) + reach;
+    return (f.O - oc).dot(f.n) + reach;
   }
 
   void do_apply(const mbd::World& w, double, mbd::ForceAccumulator& acc) override {
@@ -173,7 +174,8 @@ class Support final : public mbd::ForceElement, public ObservableSource {
     const Frame f = plane(w);
     const mbd::Mat3 Rb = w.body_rotation(body_);
     const Vec3 ob = w.body_position(body_);
-    if (deepest(f, Rb, ob) <= 0.0) return;  // no point of the body reaches the plane
+    const Vec3 oc = ob + Rb * shape_.centre;  // the shape's centre
+    if (deepest(f, Rb, oc) <= 0.0) return;  // no point of the body reaches the plane
     const Vec3 n_b = Rb.transpose() * f.n;
     const Face& fc = face(n_b);
     const Motion body = motion(w, body_, Rb);
@@ -186,12 +188,12 @@ class Support final : public mbd::ForceElement, public ObservableSource {
     Wrench on_body, on_support;
     if (!p_.pad) {
       for (const GridPoint& g : fc.grid) {
-        const Vec3 p = ob + Rb * g.p;
+        const Vec3 p = oc + Rb * g.p;
         const double depth = (f.O - p).dot(f.n);
         if (depth > 0.0 && depth < 2 * fc.half) contact(f, p, depth, g.area, body, support, on_body, on_support);
       }
     } else {
-      apply_pad(f, Rb, ob, n_b, fc, body, support, on_body, on_support);
+      apply_pad(f, Rb, oc, n_b, fc, body, support, on_body, on_support);
     }
     if (load_ == 0.0) return;
     acc.add_force_at_world_point(body_, on_body.force, ob);
@@ -202,14 +204,14 @@ class Support final : public mbd::ForceElement, public ObservableSource {
     }
   }
 
-  void apply_pad(const Frame& f, const mbd::Mat3& Rb, const Vec3& ob, const Vec3& n_b, const Face& fc, const Motion& body,
+  void apply_pad(const Frame& f, const mbd::Mat3& Rb, const Vec3& oc, const Vec3& n_b, const Face& fc, const Motion& body,
                  const Motion* support, Wrench& on_body, Wrench& on_support) {
     // Pad mode: the plane's normal through each pad point meets the face plane x·e = ±half.
     const double nd = fc.sign * n_b[fc.axis];  // < 0 for a face turned towards the plane
     if (nd > -1e-6) return;
     for (const GridPoint& g : p_.pad_grid) {
       const Vec3 s = f.O + g.p.x() * f.e1 + g.p.y() * f.e2;
-      const Vec3 sb = Rb.transpose() * (s - ob);
+      const Vec3 sb = Rb.transpose() * (s - oc);
       const double t = (fc.half - fc.sign * sb[fc.axis]) / nd;  // p = s + t·n
       if (t >= 0.0 || -t >= 2 * fc.half) continue;  // the face above the pad, or the whole body below it
       const Vec3 pb = sb + t * n_b;
@@ -252,6 +254,7 @@ class SupportModule final : public ForceModuleKind {
     const mbd::BodyRef b = require_body(t, who);
     const mbd::Shape& body_shape = w.model(b.multibody).shape(b.body);
     Shape shape;
+    shape.centre = body_shape.centre;
     if (body_shape.kind == mbd::Shape::Kind::box) {
       shape.half = 0.5 * body_shape.size;
       for (int axis = 0; axis < 3; ++axis)
@@ -291,8 +294,8 @@ class SupportModule final : public ForceModuleKind {
     if (support.multibody == b.multibody && support.body == b.body) throw SettingError(who + ": 'with' names the supported body itself");
     if (!support.is_ground()) {
       const mbd::Shape& ss = w.model(support.multibody).shape(support.body);
-      if (ss.kind == mbd::Shape::Kind::box) top = 0.5 * ss.size.z();
-      else if (ss.kind == mbd::Shape::Kind::cylinder) top = 0.5 * ss.size.y();
+      if (ss.kind == mbd::Shape::Kind::box) top = ss.centre.z() + 0.5 * ss.size.z();
+      else if (ss.kind == mbd::Shape::Kind::cylinder) top = ss.centre.z() + 0.5 * ss.size.y();
     }
     p.origin = Vec3(pc.x(), pc.y(), pc.z() + top + number_or_default(m_.settings, s, "height"));
 

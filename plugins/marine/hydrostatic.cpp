@@ -194,7 +194,10 @@ class HydrostaticModule final : public ForceModuleKind {
     const bool has_shape = shape.kind != mbd::Shape::Kind::none && shape.size.x() > 0.0;
     // Without `hull`: a box of `size` when given (as before), else the body's shape.
     const std::string kind = text("hull", s.has("size") || !has_shape ? "box" : "shape");
-    const mbd::Vec3 centre = s.has("centre") ? to_vec(s.get("centre").vector) : mbd::Vec3::Zero();
+    // A given box or cylinder is centred on the body origin plus `centre`; the body's own shape
+    // on its shape_centre plus `centre`.
+    const mbd::Vec3 offset = s.has("centre") ? to_vec(s.get("centre").vector) : mbd::Vec3::Zero();
+    const mbd::Vec3 centre = kind == "shape" ? mbd::Vec3(shape.centre + offset) : offset;
     const double panel = n("panel") > 0 ? n("panel") : (incident ? 2.0 : 0.0);
     const int segments = static_cast<int>(n("segments"));
     Hull hull;

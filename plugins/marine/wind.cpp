@@ -169,6 +169,7 @@ class WindModule final : public ForceModuleKind {
       g.size = to_vec(s.get("size").vector);
     } else if (shape.kind != mbd::Shape::Kind::none && shape.size.x() > 0.0) {
       g.size = shape.size;
+      g.centre = shape.centre;  // the body's shape, where it sits (`centre` below moves it)
       switch (shape.kind) {
         case mbd::Shape::Kind::box: g.kind = Windage::Kind::box; break;
         case mbd::Shape::Kind::cylinder: g.kind = Windage::Kind::cylinder; cs_default = 0.5; break;

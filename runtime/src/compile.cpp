@@ -18,6 +18,7 @@ mbd::Mat3 rotation(const dsl::Vec3& rpy) { return mbd::rotation_from_euler_zyx(v
 mbd::Shape shape_of(const dsl::Body& b) {
   const dsl::Shape& s = b.shape.kind != dsl::ShapeKind::none ? b.shape : b.display;
   mbd::Shape out;
+  out.centre = vec(b.shape_centre);
   switch (s.kind) {
     case dsl::ShapeKind::none: break;
     case dsl::ShapeKind::box: out.kind = mbd::Shape::Kind::box; out.size = vec(s.size); break;

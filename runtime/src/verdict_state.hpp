@@ -166,9 +166,10 @@ struct VerdictObserver::State {
     s.body = body(name, origin);
     for (const mbd::MultibodySpec& mb : spec.multibodies)
       for (const mbd::BodySpec& b : mb.bodies)
-        if (b.name == name) s.centre_in_body = b.com, s.shape = b.shape;
+        if (b.name == name) s.shape = b.shape;
     for (const FixedBodySpec& f : spec.fixed_bodies)
       if (f.name == name) s.shape = f.shape;
+    s.centre_in_body = s.shape.centre;
     return s;
   }
   double mass(const std::string& name) const {

@@ -23,12 +23,17 @@
 #include "hull.hpp"
 #include "hydrostatic.hpp"
 #include "scn_test/scratch.hpp"
+#include "scn_test/settings.hpp"
 
 SCN_PLUGIN_DECLARE_STATIC(scn_forces);
 SCN_PLUGIN_DECLARE_STATIC(scn_marine);
 
 namespace scn::plugins::marine {
 namespace {
+
+using test::num;
+using test::sym;
+using test::vec;
 
 constexpr double rho = 1025.0, g = 9.80665, pi = std::numbers::pi;
 constexpr double L = 100.0, B = 30.0, D = 6.0, T = 3.0;
@@ -331,23 +336,6 @@ const plugin::Environment& sea_env() {
   return env;
 }
 
-plugin::Settings::Value num(double v) {
-  plugin::Settings::Value x;
-  x.number = v;
-  return x;
-}
-plugin::Settings::Value sym(const std::string& s) {
-  plugin::Settings::Value x;
-  x.kind = plugin::ValueKind::symbol;
-  x.text = s;
-  return x;
-}
-plugin::Settings::Value vec(const Vec3& v) {
-  plugin::Settings::Value x;
-  x.kind = plugin::ValueKind::vector3;
-  x.vector = {v.x(), v.y(), v.z()};
-  return x;
-}
 
 // A free box body L×B×D of mass m, centre of mass at the box centre (user origin).
 std::unique_ptr<mbd::World> floating_box(const Vec3& size, double m) {
@@ -509,7 +497,7 @@ TEST(HydrostaticModule, IncidentFastPathEqualsTheExactIntegration) {
 }
 
 // Without `hull` and `size` the hull is the body's shape: box, vertical cylinder (radius,
-// length) or sphere, centred at the body origin like the shape.
+// length) or sphere, centred where the shape sits (its centre, by default the body origin here).
 TEST(HydrostaticModule, HullFromTheBodysShape) {
   auto volume = [&](mbd::Shape shape, double z, const plugin::Settings& extra) {
     std::unique_ptr<mbd::World> wp;
@@ -542,6 +530,9 @@ TEST(HydrostaticModule, HullFromTheBodysShape) {
   EXPECT_NEAR(volume({mbd::Shape::Kind::box, {10, 4, 2}}, 0.2, by_name), 10 * 4 * 0.8, 1e-9);
   EXPECT_NEAR(volume({mbd::Shape::Kind::cylinder, {2, 6, 0}}, -1.0, none), pi * 4 * 4, 1e-9);  // π r² T, T = 3 + 1
   EXPECT_NEAR(volume({mbd::Shape::Kind::sphere, {3, 0, 0}}, 0.0, none), 2.0 / 3 * pi * 27, 1e-9);
+  // The shape where it sits (the language's shape_centre): its centre 1 m below the origin, so
+  // the keel 2 m below it.
+  EXPECT_NEAR(volume({mbd::Shape::Kind::box, {10, 4, 2}, {0, 0, -1}}, 0.2, none), 10 * 4 * 1.8, 1e-9);
   // An explicit box still wins over the shape.
   plugin::Settings box;
   box.set("size", vec({10, 4, 4}));

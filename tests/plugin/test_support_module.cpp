@@ -104,6 +104,34 @@ TEST(SupportModule, UniformlyPressedFaceLoadDoesNotDependOnTheGrid) {
   }
 }
 
+// The face is the shape's, where the shape sits (its centre 1.5 m above the body origin, as
+// `shape_centre = [0, 0, 1.5] m` gives): the same load at the origin 1.5 m lower, in face and
+// pad mode.
+TEST(SupportModule, FaceIsWhereTheShapeCentreIs) {
+  const double k = 3.0e7, depth = 2e-3;
+  const Vec3 size(6.0, 4.0, 2.0), centre(0.0, 0.0, 1.5);
+  for (bool pad : {false, true}) {
+    auto spec = box_body("b", JointType::prismatic, 1000.0, size);
+    spec.bodies[0].shape.centre = centre;
+    mbd::World w;
+    w.add_multibody(mbd::Model(spec));
+    Settings s = ground_support(k);
+    if (pad) {
+      s.set("pad_length", num(1.5));
+      s.set("pad_width", num(0.8));
+    }
+    add(w, "support", "S", target({0, 0}), s);
+    Eigen::VectorXd x = w.initial_state();
+    x(0) = 0.5 * size.z() - centre.z() - depth;
+    w.update(0.0, x);
+    const double area = pad ? 1.5 * 0.8 : size.x() * size.y();
+    EXPECT_NEAR(observe(w, "S", "load") / (k * area * depth), 1.0, 1e-12) << pad;
+    x(0) = 0.5 * size.z() - depth;  // where a shape about the origin would touch: clear
+    w.update(0.0, x);
+    EXPECT_EQ(observe(w, "S", "load"), 0.0) << pad;
+  }
+}
+
 // A cylinder standing on its end disc carries k″·π r²·δ.
 TEST(SupportModule, CylinderEndDiscCarriesItsArea) {
   const double k = 1.0e8, depth = 1e-3, r = 1.5;

@@ -475,6 +475,21 @@ TEST(Verdict, ClearanceKept) {
   EXPECT_EQ(c->status, "PASS");
 }
 
+// The shapes are where they sit: the block's centre of mass 0.5 m below its origin puts its
+// box (centred on the centre of mass by default) 0.5 m lower; shape_centre = [0, 0, 0] m puts
+// it back about the origin.
+TEST(Verdict, ClearanceIsBetweenTheShapesWhereTheySit) {
+  const std::string low = replace(replace(kFall, "DURATION", "0.8"), "box(2 m, 2 m, 2 m) }", "box(2 m, 2 m, 2 m)  com = [0, 0, -0.5] m }");
+  const Outcome a = run("clear_com", low);
+  const auto* c = a.check("clearance", "Block - Quay");
+  ASSERT_NE(c, nullptr);
+  EXPECT_NEAR(c->value, 4.5 - 0.5 * kG * 0.8 * 0.8, 1e-6);
+  const Outcome b = run("clear_centre", replace(low, "com = [0, 0, -0.5] m", "com = [0, 0, -0.5] m  shape_centre = [0, 0, 0] m"));
+  const auto* d = b.check("clearance", "Block - Quay");
+  ASSERT_NE(d, nullptr);
+  EXPECT_NEAR(d->value, 5 - 0.5 * kG * 0.8 * 0.8, 1e-6);
+}
+
 // The same fall against the deck of an instance, named with its dots.
 TEST(Verdict, ClearanceToABodyOfAnInstance) {
   std::string text = replace(kFall, "DURATION", "0.8");

@@ -65,7 +65,7 @@ ModelDescription describe_model(const dsl::Document& doc) {
     x.name = b.name;
     x.fixed = b.fixed;
     x.shape = shape_of(b.display.kind != dsl::ShapeKind::none ? b.display : b.shape);
-    x.center = b.com;
+    x.center = b.shape_centre;
     for (const dsl::BodyPose& p : m.init.bodies) {
       if (p.body == b.name) {
         x.position = p.pose.position;

@@ -49,6 +49,7 @@ struct Body {
   Inertia inertia;          // about the COM [kg.m^2]; derived from `shape` when not given
   Shape shape;              // mass-property shape (if any)
   Shape display;            // drawing only
+  Vec3 shape_centre{0, 0, 0};  // centre of `shape` and `display` in body frame [m]; default the COM
   bool fixed = false;       // welded to the inertial frame
   std::vector<Point> points;
   SourceLoc loc;

@@ -44,10 +44,11 @@ struct Placement {
   Mat3 rotation = Mat3::Identity();
 };
 
-/// Display-only shape.
+/// A body's shape (drawing, clearance, and the hull or windage a module takes from it).
 struct Shape {
   enum class Kind { none, box, cylinder, sphere } kind = Kind::none;
   Vec3 size = Vec3::Zero();  ///< box: full extents; cylinder: (radius, length, -); sphere: (radius, -, -)
+  Vec3 centre = Vec3::Zero();  ///< its centre in the body's user frame (the language's shape_centre)
 };
 
 struct BodySpec {
