@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -13,10 +14,18 @@ namespace scn::io {
 
 namespace fs = std::filesystem;
 
-std::string format_number(double v) {
+void append_number(std::string& out, double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+  // The C library's %.9g, byte for byte (the standard defines to_chars with a precision so),
+  // without the locale and format parsing of printf.
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9);
+  out.append(buf, r.ptr);
+}
+
+std::string format_number(double v) {
+  std::string s;
+  append_number(s, v);
+  return s;
 }
 
 void write_atomically(const std::string& path, const std::string& text) {

@@ -41,16 +41,19 @@ TimeSeriesWriter::~TimeSeriesWriter() = default;
 void TimeSeriesWriter::append(const std::vector<double>& row) {
   ++rows_;
   if (dir_.empty()) return;
+  std::string line;
+  line.reserve(12 * columns_.size());
   for (std::size_t c = 0; c < columns_.size(); ++c) {
-    csv_ << (c ? "," : "");
+    if (c) line += ',';
     if (columns_[c].phase) {
       const auto code = static_cast<std::size_t>(row[c]);
-      csv_ << (code < phase_names().size() ? phase_names()[code] : "?");
+      line += code < phase_names().size() ? phase_names()[code] : "?";
     } else {
-      csv_ << format_number(row[c]);
+      append_number(line, row[c]);
     }
   }
-  csv_ << "\n";
+  line += '\n';
+  csv_.write(line.data(), static_cast<std::streamsize>(line.size()));
   if (rows_ % 256 == 0) csv_.flush();  // a killed run keeps what it sampled
 }
 

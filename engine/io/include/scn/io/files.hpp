@@ -13,9 +13,10 @@ class WriteError final : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Numbers in result files: shortest round-trip form ("%.17g" trimmed is not needed: 9
-/// significant digits, as the time series have always been written).
+/// Numbers in result files: 9 significant digits, as printf's %.9g writes them (the time
+/// series have always been written so). append_number adds one to a line being built.
 std::string format_number(double v);
+void append_number(std::string& out, double v);
 
 /// Writes `text` to `path` under a temporary name, then renames it into place.
 void write_atomically(const std::string& path, const std::string& text);
