@@ -193,6 +193,32 @@ TEST(ReportPageData, PlotsKeepThePeakAndShowTheVerdictField) {
   EXPECT_EQ(p["verdict"]["checks"][0]["status"], "FAIL");
 }
 
+// A body's `.load` is what its supports carry, not a hook load: it gets a chart of its own,
+// and the hook loads stay the tensions of the wires that end on each body.
+TEST(ReportPageData, SupportLoadsAreNotHookLoads) {
+  const fs::path d = fresh_dir("support_load");
+  write(d / "timeseries.csv", "time,J.angle,B.x,B.y,B.z,B.roll,B.pitch,B.yaw,W.tension,B.load\n"
+                              "0,0,0,0,1,0,0,0,0,9000\n1,0,0,0,1,0,0,0,4000,5000\n2,0,0,0,1,0,0,0,9000,0\n");
+  write(d / "summary.json", R"({"end_reason":"all actions ended","ok":true,"end_time":2,"actions":[]})");
+  write(d / "events.jsonl", "");
+  write(d / "model.json", kModel);
+  scn::report::PageOptions o;
+  o.buckets = 100;
+  o.frames = 3;
+  const Json p = scn::report::page_data(scn::report::read_results(d.string()), o);
+  const Json *hook = nullptr, *support = nullptr;
+  for (const Json& c : p["charts"]) {
+    if (c["id"] == "hook") hook = &c;
+    if (c["id"] == "support") support = &c;
+  }
+  ASSERT_NE(hook, nullptr);
+  ASSERT_NE(support, nullptr);
+  ASSERT_EQ((*hook)["y"].size(), 1u);
+  EXPECT_EQ((*hook)["y"][0].back().get<double>(), 9.0);  // W's 9 kN on B, not B.load
+  ASSERT_EQ((*support)["y"].size(), 1u);
+  EXPECT_EQ((*support)["y"][0].front().get<double>(), 9.0);  // B.load at t = 0: 9 kN
+}
+
 TEST(ReportVtk, BoxCornersAndWireEndsFollowTheBodyPose) {
   const fs::path d = swinging_body("vtk", 200, 0, false);
   write(d / "model.json", kModel);

@@ -173,8 +173,7 @@ Json page_data(const Results& r, const PageOptions& o) {
   {
     Chart c{"hook", "Hook loads", "N", "", {}, {}, {}};
     for (const Column& k : ts.columns) {
-      const std::string s = suffix(k.name);
-      if (s == "hook_load" || (s == "load" && !ent.joints.count(prefix(k.name)))) {
+      if (suffix(k.name) == "hook_load") {
         c.labels.push_back(prefix(k.name));
         c.series.push_back(col(k.name));
       }
@@ -201,6 +200,18 @@ Json page_data(const Results& r, const PageOptions& o) {
     }
     if (c.series.empty()) c.note = "no hook load in the time series (needs model.json or *.hook_load columns)";
     charts.push_back(std::move(c));
+  }
+  {
+    // What the supports carry (`Block.load`, a support module's `S1.load`), when recorded: the
+    // set-down and the lift-off. Not a hook load.
+    Chart c{"support", "Support loads", "N", "", {}, {}, {}};
+    for (const Column& k : ts.columns) {
+      if (suffix(k.name) == "load" && !ent.joints.count(prefix(k.name))) {
+        c.labels.push_back(prefix(k.name));
+        c.series.push_back(col(k.name));
+      }
+    }
+    if (!c.series.empty()) charts.push_back(std::move(c));
   }
   {
     Chart a{"angle", "Joint angles", "rad", "", {}, {}, {}};
