@@ -246,6 +246,13 @@ TEST(TandemLift, SectionFiveThree) {
     EXPECT_EQ(row[ct2], s.rows.front()[ct2]) << "t = " << row[ct];
     EXPECT_NEAR(row[cy], s.rows.front()[cy], 0.5) << "t = " << row[ct];
   }
+  // The gantries travel on their drives, not against a brake: at the cruise speed the force
+  // is the travel damping of the template (5 MN.s/m) times 10 m/min, 833 kN, plus what the
+  // grommets pull along the dock (within 10 %).
+  const std::size_t cf1 = s.col("GC1.travel.force"), cf2 = s.col("GC2.travel.force");
+  const double cruise = 0.5 * (action(r, "T1").start + action(r, "T1").end), damping_force = 5e6 * 10.0 / 60.0;
+  EXPECT_NEAR(at(cruise)[cf1], damping_force, 0.1 * damping_force);
+  EXPECT_NEAR(at(cruise)[cf2], damping_force, 0.1 * damping_force);
   // The load stays clear of the boom over it (the declared clearance).
   const auto clear = std::find_if(r.verdict.checks.begin(), r.verdict.checks.end(),
                                   [](const auto& c) { return c.name == "clearance"; });
