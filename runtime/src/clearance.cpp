@@ -23,7 +23,7 @@ double half_extent(const mbd::Shape& s, const mbd::Mat3& R, const mbd::Vec3& n) 
 
 double distance_lower_bound(const mbd::World& w, const Solid& a, const Solid& b) {
   const mbd::Mat3 Ra = w.body_rotation(a.body), Rb = w.body_rotation(b.body);
-  const mbd::Vec3 ca = w.point_position(a.body, a.centre_in_body), cb = w.point_position(b.body, b.centre_in_body);
+  const mbd::Vec3 ca = w.point_position(a.body, a.shape.centre), cb = w.point_position(b.body, b.shape.centre);
   const mbd::Vec3 d = cb - ca;
   double best = -std::numeric_limits<double>::infinity();
   auto axis = [&](mbd::Vec3 n) {

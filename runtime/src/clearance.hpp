@@ -7,7 +7,6 @@ namespace scn::runtime {
 /// A body's shape in the world at the current state.
 struct Solid {
   mbd::BodyRef body;
-  mbd::Vec3 centre_in_body = mbd::Vec3::Zero();  ///< the shape's centre (shape_centre) in the body's frame
   mbd::Shape shape;
 };
 

@@ -169,7 +169,6 @@ struct VerdictObserver::State {
         if (b.name == name) s.shape = b.shape;
     for (const FixedBodySpec& f : spec.fixed_bodies)
       if (f.name == name) s.shape = f.shape;
-    s.centre_in_body = s.shape.centre;
     return s;
   }
   double mass(const std::string& name) const {
