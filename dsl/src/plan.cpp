@@ -4,6 +4,7 @@
 #include "scn/dsl/plan.hpp"
 
 #include <algorithm>
+#include <unordered_set>
 #include <cmath>
 #include <deque>
 #include <functional>
@@ -110,11 +111,13 @@ class Planner {
         tail = i;
       }
     }
-    for (const PlannedAction& p : plan_.actions) {
-      const bool anchors = !p.end_event.empty() && std::any_of(plan_.actions.begin(), plan_.actions.end(),
-                                                                [&](const PlannedAction& q) { return q.anchor == p.end_event; });
-      if (!p.end && !p.end_after && !anchors) plan_.open_ended.push_back(p.id);
-    }
+    // Open-ended: no end, not even after one event, and no later action planned after it (one
+    // pass over the anchors, so a plan of 10 000 actions stays linear).
+    std::unordered_set<std::string> anchors;
+    for (const PlannedAction& p : plan_.actions)
+      if (!p.anchor.empty()) anchors.insert(p.anchor);
+    for (const PlannedAction& p : plan_.actions)
+      if (!p.end && !p.end_after && (p.end_event.empty() || !anchors.count(p.end_event))) plan_.open_ended.push_back(p.id);
     if (tail != acts.size()) {
       plan_.critical_path = chain(tail, "");
       if (!plan_.actions[tail].end) {
