@@ -156,6 +156,7 @@ class Resolver {
   void instance(int file, const ast::InstanceDecl& inst);
   void action(int file, const ast::ActionDecl& a);
   void guard(int file, const ast::GuardDecl& g);
+  void drive_rules(const plugin::ActorManifest& m, const Action& act, const SourceLoc& at);
   std::optional<Trigger> trigger(int file, const ast::TriggerExpr& t);
   std::optional<Trigger> trigger(int file, const ast::TriggerOperand& t);
   bool setting(int file, const ast::Property& p, const plugin::SettingSpec& spec,
@@ -1161,9 +1162,23 @@ std::vector<std::string> with_names(std::vector<std::string> keys, const std::ve
   return keys;
 }
 
+// Whether a property is given by a template parameter left at `none` alone (`share = share_u`
+// with `share_u = none`): the instance then does without the property, as if not written.
+bool left_unset(const ast::Property& p, const Scope& scope) {
+  const ast::Expr* e = &p.value;  // a lone operand sits in one Expr per precedence level
+  while (e->rest.empty())
+    if (const auto* inner = boost::get<x3::forward_ast<ast::Expr>>(&e->first)) e = &inner->get();
+    else break;
+  if (!e->rest.empty()) return false;
+  const auto* ref = boost::get<ast::Ref>(&e->first);
+  if (!ref || !ref->tail.empty()) return false;
+  const auto it = scope.params.find(ref->head);
+  return it != scope.params.end() && it->second.kind == Value::Kind::symbol && it->second.text == "none";
+}
+
 // Iterates the `key = value` items of a block, reporting keys not in `known`.
 template <class F>
-void properties(Diagnostics& diags, int file, const ast::Block& b,
+void properties(Diagnostics& diags, int file, const ast::Block& b, const Scope& scope,
                 const std::vector<std::string>& known, const std::string& what, F&& f) {
   for (const auto& item : b.items) {
     const auto* p = boost::get<ast::Property>(&item);
@@ -1175,6 +1190,7 @@ void properties(Diagnostics& diags, int file, const ast::Block& b,
                   near.empty() ? std::string() : "did you mean '" + near + "'?");
       continue;
     }
+    if (left_unset(*p, scope)) continue;
     f(key, *p);
   }
 }
@@ -1211,7 +1227,7 @@ void Resolver::body_block(int file, const ast::Block& b, const Scope& scope, con
   bool has_mass = false, mass_given = false;
   std::optional<Vec3> shape_centre;
   Capacities caps{name, TargetKind::body, {}, body.loc};
-  properties(diags_, file, b,
+  properties(diags_, file, b, scope,
              with_names({"mass", "density", "com", "inertia", "products", "shape", "shape_centre", "display", "fixed"},
                         plugin::body_capacities()),
              "body '" + name + "'", [&](const std::string& key, const ast::Property& p) {
@@ -1348,7 +1364,7 @@ void Resolver::joint_block(int file, const ast::Block& b, const Scope& scope, co
     out_name = v.text;
     // Bodies may be declared later in the file: checked after all blocks are read.
   };
-  properties(diags_, file, b,
+  properties(diags_, file, b, scope,
              {"kind", "parent", "child", "axis", "origin", "origin_rpy", "child_origin", "child_rpy", "limits", "damping",
               "max_torque", "max_force", "max_rate"},
              "joint '" + name + "'", [&](const std::string& key, const ast::Property& p) {
@@ -1409,7 +1425,7 @@ void Resolver::wire_block(int file, const ast::Block& b, const Scope& scope, con
   w.name = name;
   w.loc = loc(file, b.names[0]);
   Capacities caps{name, TargetKind::wire, {}, w.loc};
-  properties(diags_, file, b,
+  properties(diags_, file, b, scope,
              with_names({"from", "to", "length", "EA", "damping", "type", "parts", "sheave_efficiency", "max_line_pull", "max_rate"},
                         plugin::wire_capacities()),
              "wire '" + name + "'", [&](const std::string& key, const ast::Property& p) {
@@ -1491,7 +1507,7 @@ void Resolver::force_block(int file, const ast::Block& b, const Scope& scope) {
   std::vector<std::string> known{"target"};
   for (const auto& s : m->settings) known.push_back(s.name);
   std::set<std::string> given;
-  properties(diags_, file, b, known, "force module '" + f.kind + "'", [&](const std::string& key, const ast::Property& p) {
+  properties(diags_, file, b, scope, known, "force module '" + f.kind + "'", [&](const std::string& key, const ast::Property& p) {
     given.insert(key);
     if (key == "target") {
       const Value v = eval(file, p.value, scope);
@@ -1529,7 +1545,7 @@ void Resolver::integrator_block(int file, const ast::Block& b, const Scope& scop
     diags_.error("L02", loc(file, b.names[0]), "unknown integrator '" + integ.method + "'",
                  near.empty() ? "" : "did you mean '" + near + "'?");
   }
-  properties(diags_, file, b, {"step", "poll", "rtol", "atol"}, "integrator", [&](const std::string& key, const ast::Property& p) {
+  properties(diags_, file, b, scope, {"step", "poll", "rtol", "atol"}, "integrator", [&](const std::string& key, const ast::Property& p) {
     const Value v = eval(file, p.value, scope);
     if (v.kind == Value::Kind::invalid) return;
     if (key == "step" || key == "poll") {
@@ -1569,7 +1585,7 @@ void Resolver::lift_block(int file, const ast::Block& b, const Scope& scope) {
   }
   lift.present = true;
   lift.loc = at;
-  properties(diags_, file, b, with_names({}, plugin::lift_settings()), "lift", [&](const std::string& key, const ast::Property& p) {
+  properties(diags_, file, b, scope, with_names({}, plugin::lift_settings()), "lift", [&](const std::string& key, const ast::Property& p) {
     for (const auto& spec : plugin::lift_settings())
       if (spec.name == key) {
         Setting s;
@@ -1608,7 +1624,7 @@ void Resolver::lift_block(int file, const ast::Block& b, const Scope& scope) {
     cl.a = scope.prefix + c.names[0].name;
     cl.b = scope.prefix + c.names[1].name;
     cl.loc = loc(file, c.names[0]);
-    properties(diags_, file, c, with_names({}, plugin::clearance_settings()), "clearance",
+    properties(diags_, file, c, scope, with_names({}, plugin::clearance_settings()), "clearance",
                [&](const std::string& key, const ast::Property& p) {
                  for (const auto& spec : plugin::clearance_settings())
                    if (spec.name == key) {
@@ -1657,7 +1673,7 @@ void Resolver::lift_window(int file, const ast::Block& c) {
   int given = 0;
   std::vector<std::string> settings;
   for (const auto& spec : plugin::window_settings()) settings.push_back(spec.name);
-  properties(diags_, file, c, settings, "window", [&](const std::string& key, const ast::Property& p) {
+  properties(diags_, file, c, Scope{}, settings, "window", [&](const std::string& key, const ast::Property& p) {
     ++given;
     w.during = key == "during";
     // One action (`except = D1`) or a list (`except = [D1, D2]`); the grammar nests an
@@ -2001,6 +2017,7 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
           s.dim = spec.per_coordinate ? spec.dimension * coord : spec.dimension;
           act.settings.push_back(s);
         }
+      if (!unknown_setting) drive_rules(*m, act, loc(file, dc->kind));
     }
   }
   for (const auto& c : a.clauses)
@@ -2018,6 +2035,36 @@ void Resolver::action(int file, const ast::ActionDecl& a) {
   if (!has_until) diags_.error("L04", act.loc, "action '" + act.id + "' has no end condition", "add e.g. 'until elapsed 1 min'");
   if (!has_start) act.trigger.kind = Trigger::Kind::any;  // an empty `any` never fires
   doc_.scenario.actions.push_back(std::move(act));
+}
+
+// The manifest's rules between a drive's settings and its target (plugin::ActorManifest:
+// nonzero_when, rate_capacity): the run refuses the same uses, from the same declarations.
+void Resolver::drive_rules(const plugin::ActorManifest& m, const Action& act, const SourceLoc& at) {
+  for (const auto& r : m.nonzero_when) {
+    const Setting* s = act.setting(r.setting);
+    if (act.setting(r.when_given) && s && s->kind == plugin::ValueKind::quantity && s->value == 0.0)
+      diags_.error("L07", s->loc.valid() ? s->loc : at, "'" + r.setting + "' 0 " + r.why);
+  }
+  if (m.rate_capacity != "max_rate" || act.target.empty()) return;
+  const Joint* j = doc_.model.joint(act.target);
+  const Wire* w = doc_.model.wire(act.target);
+  const std::optional<double> cap = j ? j->max_rate : w ? w->max_rate : std::nullopt;
+  if (!cap) return;
+  const Setting* rate = m.rate_setting.empty() ? nullptr : act.setting(m.rate_setting);
+  const Setting* line = m.line_rate_setting.empty() ? nullptr : act.setting(m.line_rate_setting);
+  if (!rate && !line) return;
+  const double parts = w ? std::max(1, w->parts) : 1.0;
+  const double value = rate ? std::abs(rate->value) : std::abs(line->value) / parts;
+  if (value <= *cap) return;
+  const bool angle = j && j->kind == JointKind::revolute;
+  const double unit = angle ? 3.14159265358979323846 / 180.0 : 1.0 / 60.0;
+  const std::string u = angle ? " deg/s" : " m/min";
+  const std::string what = rate ? "'" + m.rate_setting + "' " : "the hook speed of '" + m.line_rate_setting + "' ";
+  diags_.error("L07", (rate ? rate : line)->loc,
+               what + fmt_num(value / unit) + u + " exceeds " + (j ? "joint '" : "wire '") + act.target +
+                   "''s max_rate " + fmt_num(*cap / unit) + u,
+               "lower the rate, or raise the capacity in the " + std::string(j ? "joint" : "wire") +
+                   " block if the crane allows it");
 }
 
 void Resolver::guard(int file, const ast::GuardDecl& g) {

@@ -207,7 +207,7 @@ class JointKind final : public ActorKind {
  public:
   const ActorManifest& manifest() const override { return m_; }
   std::unique_ptr<ActorBehaviour> create(mbd::World& w, const Target& target, const Settings& s) const override {
-    check_settings("joint actor", m_.settings, s);
+    check_actor_settings("joint actor", m_, s);
     if (target.kind != TargetKind::joint || target.multibody < 0 || target.joint < 0)
       throw SettingError("joint actor needs a joint target, got '" + target.name + "'");
     const mbd::Model& model = w.model(target.multibody);
@@ -216,7 +216,7 @@ class JointKind final : public ActorKind {
       throw SettingError("joint actor drives revolute and prismatic joints; '" + target.name + "' is neither");
     const bool revolute = type == mbd::JointType::revolute;
     const double max_rate = model.max_rate(target.joint);
-    if (std::abs(s.number("rate")) > max_rate)
+    if (driven_rate(m_, s) > max_rate)  // m_.rate_capacity: the joint's max_rate
       throw SettingError("joint actor: rate " + format_coordinate(std::abs(s.number("rate")), revolute) +
                          "/s exceeds joint '" + target.name + "''s max_rate " + format_coordinate(max_rate, revolute) +
                          "/s: lower the rate or raise the capacity");
@@ -232,9 +232,6 @@ class JointKind final : public ActorKind {
     g.bandwidth = number_or_default(m_.settings, s, "bandwidth");
     std::optional<double> tgt;
     if (s.has("target")) tgt = s.number("target");
-    if (tgt && s.number("rate") == 0.0)
-      throw SettingError("joint actor: rate 0 never reaches target " + format_coordinate(*tgt, revolute) +
-                         ": give the rate to move at, or drop the target to hold the joint");
     const bool release = s.has("at_end") && s.get("at_end").text == "release";
     const bool servo = s.has("mode") && s.get("mode").text == "servo";
     if (!servo) {

@@ -85,15 +85,12 @@ class WireKind final : public ActorKind {
  public:
   const ActorManifest& manifest() const override { return m_; }
   std::unique_ptr<ActorBehaviour> create(mbd::World&, const Target& target, const Settings& s) const override {
-    check_settings("wire actor", m_.settings, s);
+    check_actor_settings("wire actor", m_, s);
     if (target.kind != TargetKind::wire || target.wire == nullptr)
       throw SettingError("wire actor needs a wire target, got '" + target.name + "'");
     const mbd::Wire::Params& p = target.wire->params();
-    if (s.has("rate") == s.has("line_speed"))
-      throw SettingError("wire actor: give either rate (hook speed) or line_speed (drum), not " +
-                         std::string(s.has("rate") ? "both" : "neither"));
     const double rate = s.has("rate") ? s.number("rate") : s.number("line_speed") / p.parts;
-    if (std::abs(rate) > p.max_rate) {
+    if (driven_rate(m_, s, p.parts) > p.max_rate) {  // m_.rate_capacity: the wire's max_rate
       std::ostringstream os;
       os << "wire actor: hook speed " << std::abs(rate) << " m/s exceeds wire '" << target.name << "''s max_rate "
          << p.max_rate << " m/s: lower the rate or raise the capacity";

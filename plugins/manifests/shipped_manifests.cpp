@@ -26,8 +26,10 @@ ActorManifest joint_actor_manifest() {
       quantity("bandwidth", d::time.pow(-1)).default_value(10.0).min(0.0).describe("servo: controller frequency ω"),
       symbol("at_end", {"hold", "release"}).describe("hold the final position (default) or release the joint"),
   };
+  m.nonzero_when = {{"rate", "target", "never reaches the target: give the rate to move at, or drop the target to hold the joint"}};
   m.driven_observable = "position";
   m.rate_setting = "rate";
+  m.rate_capacity = "max_rate";
   return m;
 }
 
@@ -48,6 +50,7 @@ ActorManifest wire_actor_manifest() {
   m.one_of = {{"rate", "line_speed"}};
   m.rate_setting = "rate";
   m.line_rate_setting = "line_speed";
+  m.rate_capacity = "max_rate";
   return m;
 }
 

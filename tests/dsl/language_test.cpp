@@ -164,6 +164,40 @@ stop when all done
   EXPECT_EQ(r.doc.scenario.action("Move")->target_kind, TargetKind::joint);
 }
 
+TEST(Language, TemplateParameterLeftAtNoneDropsItsProperty) {
+  // The goliath's hoists have no planned share unless the instance gives one: the verdict then
+  // splits the load equally over the hoists without one (a one-crane lift: a quarter each).
+  const LoadResult r = test::load(R"(
+import std.cranes
+instance GC1 = goliath()
+instance GC2 = goliath(share_u = 0.3)
+template probe(m = none) { body B { mass = m  shape = box(1 m, 1 m, 1 m) } }
+instance P = probe()
+)");
+  ASSERT_EQ(r.diagnostics.error_count(), 1u) << test::all_text(r);
+  EXPECT_EQ(r.diagnostics.all()[0].code, "L04") << test::all_text(r);  // P.B without its mass
+  auto share = [&](const std::string& wire) -> std::optional<double> {
+    for (const Capacities& c : r.doc.model.capacities)
+      if (c.entity == wire)
+        for (const Setting& s : c.settings)
+          if (s.name == "share") return s.value;
+    return std::nullopt;
+  };
+  auto swl = [&](const std::string& wire) {
+    for (const Capacities& c : r.doc.model.capacities)
+      if (c.entity == wire)
+        for (const Setting& s : c.settings)
+          if (s.name == "SWL") return true;
+    return false;
+  };
+  EXPECT_TRUE(swl("GC1.hoist_u1"));
+  EXPECT_FALSE(share("GC1.hoist_u1").has_value());
+  EXPECT_FALSE(share("GC1.hoist_l2").has_value());
+  ASSERT_TRUE(share("GC2.hoist_u2").has_value());
+  EXPECT_DOUBLE_EQ(*share("GC2.hoist_u2"), 0.3);
+  EXPECT_FALSE(share("GC2.hoist_l1").has_value());
+}
+
 TEST(Language, TemplateArgumentsAreChecked) {
   const LoadResult r = test::load("import std.cranes\ninstance GC1 = goliath(span = 120 t, hieght = 9 m)\n");
   ASSERT_EQ(r.diagnostics.error_count(), 2u) << test::all_text(r);

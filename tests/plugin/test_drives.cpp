@@ -181,7 +181,7 @@ TEST(MotionDrive, RateZeroHoldsTheJointUntilTheActionEnds) {
     (void)registry().create_actor("joint", w, joint_target(), s);
     FAIL() << "a target at rate 0 was accepted";
   } catch (const plugin::CreateError& e) {
-    EXPECT_NE(std::string(e.what()).find("rate 0 never reaches target"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'rate' 0 never reaches the target"), std::string::npos) << e.what();
   }
 }
 

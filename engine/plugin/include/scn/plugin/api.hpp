@@ -38,7 +38,7 @@ namespace scn::plugin {
 
 /// Bumped whenever a type in this header changes layout or meaning. A library built against
 /// another version is refused with both numbers named.
-inline constexpr int kAbiVersion = 6;
+inline constexpr int kAbiVersion = 7;
 
 /// A user error in a setting or a target (the message names the setting and says what to do).
 class SettingError final : public std::runtime_error {

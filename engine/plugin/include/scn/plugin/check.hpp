@@ -40,6 +40,36 @@ inline void check_settings(std::string_view who, const std::vector<SettingSpec>&
   }
 }
 
+/// Checks a use of an actor kind against everything its manifest declares: the settings
+/// (check_settings), exactly one setting of each `one_of` group, and the `nonzero_when` rules.
+/// The language checker applies the same declarations, so lint and the run agree.
+inline void check_actor_settings(std::string_view who, const ActorManifest& m, const Settings& s) {
+  check_settings(who, m.settings, s);
+  for (const auto& group : m.one_of) {
+    std::string names, seen;
+    int count = 0;
+    for (const auto& n : group) {
+      names += (names.empty() ? "'" : " or '") + n + "'";
+      if (s.has(n)) seen += (count++ ? " and '" : "'") + n + "'";
+    }
+    if (count != 1)
+      throw SettingError(std::string(who) + ": give one of " + names + (count ? ", not " + seen : std::string()));
+  }
+  for (const auto& r : m.nonzero_when)
+    if (s.has(r.when_given) && s.has(r.setting) && s.number(r.setting) == 0.0)
+      throw SettingError(std::string(who) + ": '" + r.setting + "' 0 " + r.why);
+}
+
+/// |rate| the kind moves its target at: the manifest's rate setting, or its line-rate setting
+/// divided by `parts` (a wire reeved with n parts); 0 when neither is given. What the target's
+/// `rate_capacity` bounds.
+inline double driven_rate(const ActorManifest& m, const Settings& s, int parts = 1) {
+  if (!m.rate_setting.empty() && s.has(m.rate_setting)) return std::abs(s.number(m.rate_setting));
+  if (!m.line_rate_setting.empty() && s.has(m.line_rate_setting))
+    return std::abs(s.number(m.line_rate_setting)) / (parts > 1 ? parts : 1);
+  return 0.0;
+}
+
 /// A quantity setting, or the default its spec declares (or `fallback` when it has none).
 inline double number_or_default(const std::vector<SettingSpec>& specs, const Settings& s, std::string_view name,
                                 double fallback = 0.0) {

@@ -62,6 +62,14 @@ struct ActorManifest {
   std::vector<SettingSpec> settings;
   // Groups of settings of which exactly one must be given (a wire actor's rate or line_speed).
   std::vector<std::vector<std::string>> one_of;
+  // A setting that must not be zero when another is given (a joint actor's `rate` when it has
+  // a `target` to reach). Lint and the kind's create() both read these (check_actor_settings).
+  struct NonzeroWhen {
+    std::string setting;
+    std::string when_given;
+    std::string why;  // completes "<setting> 0 …", e.g. "never reaches the target"
+  };
+  std::vector<NonzeroWhen> nonzero_when;
   // Observables the actor's target provides while the actor exists (angle, length, tension).
   std::vector<ObservableSpec> observables;
   // The observable moved at the rate given by `rate_setting` (kinematic dry-run estimate);
@@ -71,6 +79,10 @@ struct ActorManifest {
   // Wire actors: a setting that gives n·rate instead of the rate (the line speed at the drum
   // of a wire reeved with n parts); exactly one of it and `rate_setting` is given.
   std::string line_rate_setting;
+  // The target's capacity that bounds the rate the target is moved at (|rate|, or the line
+  // rate / parts): "max_rate" on a joint or a wire; empty when none. Lint refuses a rate above
+  // it, and the run reads the same rule (driven_rate in check.hpp).
+  std::string rate_capacity;
   std::string description;
 };
 
