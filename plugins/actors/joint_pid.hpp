@@ -29,18 +29,31 @@ class JointPid final : public mbd::ForceElement, public plugin::ObservableSource
   JointPid(std::string name, int multibody, int joint) : ForceElement(std::move(name)), mb_(multibody), joint_(joint) {
     set_enabled(false);
   }
-  void set_gains(const Gains& g) { g_ = g; }
+  void set_gains(const Gains& g) {
+    g_ = g;
+    changed();
+  }
   /// The reference starts at θ_0 at t_0 and moves at `rate`, stopping at `target` if given.
   void drive(double theta0, double rate, double t0, std::optional<double> target) {
     theta0_ = theta0;
     rate_ = rate;
     t0_ = t0;
     target_ = target;
+    changed();
   }
   void hold_at(double theta, double t) { drive(theta, 0.0, t, std::nullopt); }
-  void reset_integral() { integral_ = 0.0; }
-  void set_hold(double tau) { hold_ = tau; }
-  void add_integral(double e_dt) { integral_ += e_dt; }
+  void reset_integral() {
+    integral_ = 0.0;
+    changed();
+  }
+  void set_hold(double tau) {
+    hold_ = tau;
+    changed();
+  }
+  void add_integral(double e_dt) {
+    integral_ += e_dt;
+    changed();
+  }
 
   double reference(double t) const {
     const double r = theta0_ + rate_ * (t - t0_);

@@ -297,14 +297,15 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
     record(t, u);
   }
 
-  void do_accept_step(const mbd::World& w, double t) override {
-    if (p_.radiation != Radiation::convolution || !enabled()) return;
+  bool do_accept_step(const mbd::World& w, double t) override {
+    if (p_.radiation != Radiation::convolution || !enabled()) return false;
     const Vec6b u = velocity(w);
     if (!started_ || t < t_start_ || t < t_prev_ - 1e-12) {
       start(t, u);  // first call, or the run was restarted from an earlier time
-      return;
+      return true;
     }
     record(t, u);
+    return true;  // the memory force now reads the new sample
   }
 
   Vec6b memory_force(double t, const Vec6b& u) const {

@@ -111,11 +111,7 @@ void Host::create_behaviours() {
 
 void Host::evaluate(double t, solve::ConstVecRef x) {
   mbd::World& w = plant_.world;
-  const int nq = w.nq(), nv = w.nv(), nz = w.nz();
-  if (w.forces_current() && w.time() == t && w.q().size() == nq && w.q() == x.head(nq) && w.v() == x.segment(nq, nv) &&
-      (nz == 0 || w.z() == x.tail(nz)))
-    return;
-  w.update(t, x);
+  if (!w.forces_at(t, x)) w.update(t, x);
 }
 
 void Host::sync(double t) {
@@ -243,6 +239,7 @@ void Host::actor_begin(ActionIndex a, scenario::Time t) {
   } catch (const std::exception& e) {
     actor_failed(a, "begin()", e);
   }
+  plant_.world.invalidate_forces();  // a drive switched on, a wire's rate changed: same state, new forces
   s.armed = true;
   if (log_) log_("start", s.spec->id, t, "");
   rearm();
@@ -257,6 +254,7 @@ void Host::actor_act(ActionIndex a, scenario::Time t, scenario::Time dt) {
   } catch (const std::exception& e) {
     actor_failed(a, "act()", e);
   }
+  plant_.world.invalidate_forces();
   if (pending_discontinuity_) {
     integrator_->notify_discontinuity();
     pending_discontinuity_ = false;
@@ -272,6 +270,7 @@ bool Host::actor_check(ActionIndex a, scenario::Time t) {
   } catch (const std::exception& e) {
     actor_failed(a, "check()", e);
   }
+  plant_.world.invalidate_forces();
   const Condition* fired = fired_relation(EventHit::Owner::kActor, a, t, true);
   return done || (s.spec->until && scenario::truth(*s.spec->until, context(&s, fired)));
 }
@@ -284,6 +283,7 @@ void Host::actor_end(ActionIndex a, scenario::Time t, ActionOutcome o) {
   } catch (const std::exception& e) {
     actor_failed(a, "end()", e);
   }
+  plant_.world.invalidate_forces();
   ActionResult& res = results_[static_cast<std::size_t>(a)];
   res.end = t;
   res.outcome = o;

@@ -28,9 +28,10 @@ class DecayingPush final : public ForceElement {
   void do_state_derivative(const World&, double, ConstVecRef z, VecRef zdot) const override {
     zdot(0) = -z(0) / tau_;
   }
-  void do_accept_step(const World&, double t) override {
+  bool do_accept_step(const World&, double t) override {
     ++accepted;
     last_accept = t;
+    return false;  // its force is its state alone
   }
   double F0_, tau_;
 };

@@ -47,14 +47,19 @@ void Wire::set_unstretched_length(double L0, double t) {
   if (!(L0 > 0.0)) throw std::invalid_argument("wire '" + name() + "': L0 must be > 0");
   const double rate = L0_.rate(t);
   L0_ = MotionProfile::move(t, L0, rate, rate, MotionProfile::kInfinity, std::nullopt);
+  changed();
 }
 
 void Wire::set_pay_rate(double rate, double t) {
   L0_ = MotionProfile::move(t, L0_.position(t), rate, rate, MotionProfile::kInfinity, std::nullopt);
   rate_ = rate;
+  changed();
 }
 
-void Wire::set_length_profile(const MotionProfile& profile) { L0_ = profile; }
+void Wire::set_length_profile(const MotionProfile& profile) {
+  L0_ = profile;
+  changed();
+}
 
 double Wire::reeving_efficiency() const {
   const double eta = p_.sheave_efficiency;

@@ -77,6 +77,7 @@ int World::add_multibody(const Model& model) {
   drive_ = VecX::Zero(nv_);
   qdd_scratch_ = VecX::Zero(nv_);
   prescribed_joint_.emplace_back(model.num_bodies(), 0);
+  forces_current_ = fk_current_ = false;
   for (int i = 0; i < model.num_bodies(); ++i)
     damping_.segment(v_off_.back() + model.idx_v(i), model.joint_nv(i)).setConstant(model.joint_damping(i));
   return static_cast<int>(models_.size()) - 1;
@@ -102,6 +103,7 @@ void World::take_force(std::unique_ptr<ForceElement> element) {
   nz_ += n;
   z_ = VecX::Zero(nz_);
   forces_.push_back(std::move(element));
+  forces_current_ = false;
 }
 
 void World::add_body_inertia(BodyRef b, const Mat6& I, const Vec3& point) {
@@ -158,6 +160,7 @@ void World::set_joint_velocity(VecRef x, int mb, int joint, ConstVecRef value) c
 }
 
 void World::set_joint_input(int mb, int joint, int k, double value) {
+  forces_current_ = false;
   tau_input_(v_off_[mb] + models_[mb]->idx_v(joint) + k) = value;
 }
 
@@ -165,7 +168,10 @@ double World::joint_input(int mb, int joint, int k) const {
   return tau_input_(v_off_[mb] + models_[mb]->idx_v(joint) + k);
 }
 
-void World::clear_joint_inputs() { tau_input_.setZero(); }
+void World::clear_joint_inputs() {
+  forces_current_ = false;
+  tau_input_.setZero();
+}
 
 void World::prescribe(int mb, int joint, const MotionProfile& profile) {
   const Model& m = *models_[mb];
@@ -173,6 +179,7 @@ void World::prescribe(int mb, int joint, const MotionProfile& profile) {
   if (t != JointType::revolute && t != JointType::prismatic)
     throw std::invalid_argument("joint '" + m.joint_name(joint) + "': only revolute and prismatic joints can be prescribed");
   efforts_current_ = false;
+  forces_current_ = false;
   for (Prescribed& p : prescribed_) {
     if (p.mb == mb && p.joint == joint) {
       p.profile = profile;
@@ -185,6 +192,8 @@ void World::prescribe(int mb, int joint, const MotionProfile& profile) {
 }
 
 void World::release(int mb, int joint) {
+  forces_current_ = false;
+  efforts_current_ = false;
   for (std::size_t i = 0; i < prescribed_.size(); ++i) {
     if (prescribed_[i].mb == mb && prescribed_[i].joint == joint) {
       effort_(prescribed_[i].iv) = 0.0;
@@ -222,6 +231,17 @@ double World::joint_effort(int mb, int joint, int k) const {
   return prescribed_joint_[mb][joint] ? effort_(c) : drive_(c);
 }
 
+void World::kinematics() {
+  if (fk_current_ && q_ == q_fk_ && v_ == v_fk_) return;  // e.g. an accepted step, then its checks
+  for (int k = 0; k < num_multibodies(); ++k) {
+    const Model& m = *models_[k];
+    forward_kinematics(m, *data_[k], q_.segment(q_off_[k], m.nq()), v_.segment(v_off_[k], m.nv()));
+  }
+  q_fk_ = q_;
+  v_fk_ = v_;
+  fk_current_ = true;
+}
+
 void World::evaluate_forces(double t, ConstVecRef x) {
   t_ = t;
   q_ = x.head(nq_);
@@ -234,17 +254,28 @@ void World::evaluate_forces(double t, ConstVecRef x) {
     v_(p.iv) = p.profile.rate(t);
     qdd_prescribed_(p.iv) = p.profile.acceleration(t);
   }
-  for (int k = 0; k < num_multibodies(); ++k) {
-    const Model& m = *models_[k];
-    Data& d = *data_[k];
-    forward_kinematics(m, d, q_.segment(q_off_[k], m.nq()), v_.segment(v_off_[k], m.nv()));
-    for (auto& f : d.fext) f.setZero();
-  }
+  kinematics();
+  for (auto& d : data_)
+    for (auto& f : d->fext) f.setZero();
   // Inputs and joint damping τ = τ_in − b·v.
   tau_ = tau_input_ - damping_.cwiseProduct(v_);
   drive_ = tau_input_;
   apply_forces(t);
+  t_forces_ = t;
+  x_forces_ = x;
+  changes_forces_ = element_changes();
   forces_current_ = true;
+}
+
+std::uint64_t World::element_changes() const {
+  std::uint64_t n = 0;
+  for (const auto& f : forces_) n += f->changes();
+  return n;
+}
+
+bool World::forces_at(double t, ConstVecRef x) const {
+  return forces_current_ && t == t_forces_ && x.size() == x_forces_.size() && x == x_forces_ &&
+         element_changes() == changes_forces_;
 }
 
 void World::apply_forces(double t) {
@@ -282,7 +313,7 @@ void World::update(double t, ConstVecRef x) {
 }
 
 void World::accelerations(double t, ConstVecRef x, VecRef qdd) {
-  evaluate_forces(t, x);
+  if (!forces_at(t, x)) evaluate_forces(t, x);
   solve_dynamics(qdd);
   efforts_current_ = true;
 }
@@ -312,15 +343,16 @@ void World::accept_step(double t, ConstVecRef x) {
     q_(p.iq) = p.profile.position(t);
     v_(p.iv) = p.profile.rate(t);
   }
-  for (int k = 0; k < num_multibodies(); ++k) {
-    const Model& m = *models_[k];
-    forward_kinematics(m, *data_[k], q_.segment(q_off_[k], m.nq()), v_.segment(v_off_[k], m.nv()));
-  }
-  for (auto& f : forces_) f->accept_step(*this, t);
-  forces_current_ = false;
+  kinematics();
+  bool history = false;
+  for (auto& f : forces_) history = f->accept_step(*this, t) || history;
+  // The scenario's checks at the end of the step evaluated this state: the next step's first
+  // stage reuses that evaluation.
+  forces_current_ = !history && forces_at(t, x);
 }
 
 void World::mass_matrix(ConstVecRef q, Eigen::Ref<MatX> M) {
+  fk_current_ = false;  // crba overwrites the joint transforms
   M.setZero();
   for (int k = 0; k < num_multibodies(); ++k) {
     const Model& m = *models_[k];
@@ -332,6 +364,7 @@ void World::mass_matrix(ConstVecRef q, Eigen::Ref<MatX> M) {
 
 void World::generalized_forces(double t, ConstVecRef q, ConstVecRef v, VecRef F) {
   forces_current_ = false;  // accelerations are not computed here
+  fk_current_ = false;      // kinematics of (q, v), then rnea's own
   t_ = t;
   q_ = q;
   v_ = v;

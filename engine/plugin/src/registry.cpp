@@ -97,8 +97,9 @@ class PinnedForce final : public mbd::ForceElement {
   void do_state_derivative(const mbd::World& w, double t, mbd::ConstVecRef z, mbd::VecRef zdot) const override {
     inner_->state_derivative(w, t, z, zdot);
   }
-  void do_accept_step(const mbd::World& w, double t) override { inner_->accept_step(w, t); }
+  bool do_accept_step(const mbd::World& w, double t) override { return inner_->accept_step(w, t); }
   std::vector<AddedInertia> do_added_inertias() const override { return inner_->added_inertias(); }
+  std::uint64_t do_inner_changes() const override { return inner_->changes(); }
   std::shared_ptr<Library> lib_;
   std::unique_ptr<mbd::ForceElement> inner_;
 };

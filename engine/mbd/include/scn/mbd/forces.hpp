@@ -60,7 +60,10 @@ class Wire final : public ForceElement {
   /// caller's business (a jump is a discontinuity).
   void set_length_profile(const MotionProfile& profile);
   const MotionProfile& length_profile() const { return L0_; }
-  void set_type(Type type) { p_.type = type; }
+  void set_type(Type type) {
+    p_.type = type;
+    changed();
+  }
   double unstretched_length(double t) const { return L0_.position(t); }
   /// Rate of L0 (m/s) at the last evaluation; pay_rate(t) at any time.
   double pay_rate() const { return rate_; }

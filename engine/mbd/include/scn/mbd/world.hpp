@@ -26,6 +26,7 @@
 #include <scn/mbd/algorithms.hpp>
 #include <scn/mbd/profile.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,7 +81,13 @@ class ForceElement {
   const std::string& name() const { return name_; }
   bool enabled() const { return enabled_; }
   /// Switching an element is a discontinuity: tell the integrator (Integrator::notify_discontinuity).
-  void set_enabled(bool on) { enabled_ = on; }
+  void set_enabled(bool on) {
+    if (on != enabled_) changed();
+    enabled_ = on;
+  }
+  /// How often the element changed what it computes at a given state (switched on or off, a
+  /// setting changed): the World does not reuse an evaluation made before a change.
+  std::uint64_t changes() const { return changes_ + do_inner_changes(); }
 
   /// Adds this element's forces at time t (s); the world's kinematics are current.
   void apply(const World& w, double t, ForceAccumulator& acc) {
@@ -105,8 +112,10 @@ class ForceElement {
   /// The integrator accepted the state at time t (the world's kinematics refer to it; forces
   /// are not evaluated). Elements keeping a sampled history (a radiation convolution) record
   /// it here, so that the history depends on the trajectory, not on trial stages. Called after
-  /// every accepted step by the integrators of engine/solve (World::accept_step).
-  void accept_step(const World& w, double t) { do_accept_step(w, t); }
+  /// every accepted step by the integrators of engine/solve (World::accept_step). Returns
+  /// whether the element's forces at the accepted state changed (a sample joined its history):
+  /// the World then evaluates them again instead of reusing the evaluation at that state.
+  bool accept_step(const World& w, double t) { return do_accept_step(w, t); }
 
   /// A constant spatial inertia the element adds to a body: I (spatial order [angular;
   /// linear], kg·m², kg·m, kg) about `point` (m, the body's user frame), in user-frame axes.
@@ -118,6 +127,13 @@ class ForceElement {
   /// The inertias this element adds; asked once, when the world takes the element. They stay
   /// for the world's life (also while the element is disabled).
   std::vector<AddedInertia> added_inertias() const { return do_added_inertias(); }
+
+ protected:
+  /// Call from a setter that changes what the element computes at a given state (a wire's
+  /// pay rate, a servo's reference): see changes().
+  void changed() { ++changes_; }
+
+ public:
   /// Potential energy stored in the element (J), for energy checks; 0 if not conservative.
   double potential_energy(const World& w, double t) const { return enabled_ ? do_potential_energy(w, t) : 0.0; }
 
@@ -131,10 +147,13 @@ class ForceElement {
   virtual int do_num_states() const { return 0; }
   virtual void do_initial_states(VecRef z0) const { z0.setZero(); }
   virtual void do_state_derivative(const World&, double, ConstVecRef, VecRef zdot) const { zdot.setZero(); }
-  virtual void do_accept_step(const World&, double) {}
+  virtual bool do_accept_step(const World&, double) { return false; }
   virtual std::vector<AddedInertia> do_added_inertias() const { return {}; }
+  /// An element that wraps another counts the inner one's changes too.
+  virtual std::uint64_t do_inner_changes() const { return 0; }
   std::string name_;
   bool enabled_ = true;
+  std::uint64_t changes_ = 0;
 };
 
 class World final {
@@ -222,7 +241,15 @@ class World final {
   /// Kinematics and force elements at (t, x): afterwards data(), observables and every
   /// element's reported values refer to this state.
   void update(double t, ConstVecRef x);
-  /// ẋ = f(t, x) (size nx).
+  /// Something outside the state changed what the elements compute at (t, x): an element
+  /// switched on or off, a wire's rate or length, a servo's reference. The next update or rhs
+  /// evaluates the forces again, even at the same state. The runtime calls this after every
+  /// scenario callback; the World's own setters (prescribe, release, joint inputs) do it.
+  /// (update always evaluates; rhs and accelerations reuse current forces.)
+  void invalidate_forces() { forces_current_ = false; }
+  /// ẋ = f(t, x) (size nx). At the state of the last evaluation (the same t and x, nothing
+  /// invalidated since) the forces are those already evaluated: a step's first stage reuses the
+  /// update the scenario's checks made at the end of the step before.
   void rhs(double t, ConstVecRef x, VecRef xdot);
   /// q̈ (size nv) at (t, x); also leaves kinematics, forces and body accelerations current.
   void accelerations(double t, ConstVecRef x, VecRef qdd);
@@ -235,10 +262,13 @@ class World final {
   /// Re-normalises quaternions in x.
   void normalize(VecRef x) const;
   /// The integrator accepted x at time t: kinematics at (t, x), then every element's
-  /// accept_step (no force evaluation: forces_current() is false until the next update).
+  /// accept_step. Forces are not evaluated: those of an evaluation at this very state stay
+  /// current unless an element's history moved on; otherwise forces_current() is false.
   void accept_step(double t, ConstVecRef x);
   /// Whether forces and element outputs belong to (time(), q(), v(), z()).
   bool forces_current() const { return forces_current_; }
+  /// Whether they belong to the state (t, x) exactly (x as given to the evaluation).
+  bool forces_at(double t, ConstVecRef x) const;
 
   // ---- observables (after update / rhs / accelerations) ----
   double time() const { return t_; }
@@ -264,6 +294,7 @@ class World final {
  private:
   friend class ForceAccumulator;
   void evaluate_forces(double t, ConstVecRef x);
+  void kinematics();  // of (q_, v_), unless data_ already holds them
   void apply_forces(double t);
   void take_force(std::unique_ptr<ForceElement> element);
   void solve_dynamics(VecRef qdd);   // ABA or hybrid per multibody, after evaluate_forces
@@ -290,6 +321,12 @@ class World final {
   ForceAccumulator acc_;
   double t_ = 0.0;
   bool forces_current_ = false;
+  double t_forces_ = 0.0;
+  std::uint64_t changes_forces_ = 0;  ///< Σ elements' changes() at that evaluation
+  std::uint64_t element_changes() const;
+  VecX x_forces_;        ///< the state (t_forces_, x) the current forces were evaluated at
+  VecX q_fk_, v_fk_;     ///< the coordinates data_'s kinematics were computed from
+  bool fk_current_ = false;
 };
 
 inline void ForceAccumulator::add_actuator_force(int mb, int joint, int k, double value) {
