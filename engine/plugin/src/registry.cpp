@@ -99,7 +99,6 @@ class PinnedForce final : public mbd::ForceElement {
   }
   bool do_accept_step(const mbd::World& w, double t) override { return inner_->accept_step(w, t); }
   std::vector<AddedInertia> do_added_inertias() const override { return inner_->added_inertias(); }
-  std::uint64_t do_inner_changes() const override { return inner_->changes(); }
   std::shared_ptr<Library> lib_;
   std::unique_ptr<mbd::ForceElement> inner_;
 };

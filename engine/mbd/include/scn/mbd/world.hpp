@@ -87,7 +87,7 @@ class ForceElement {
   }
   /// How often the element changed what it computes at a given state (switched on or off, a
   /// setting changed): the World does not reuse an evaluation made before a change.
-  std::uint64_t changes() const { return changes_ + do_inner_changes(); }
+  std::uint64_t changes() const { return changes_; }
 
   /// Adds this element's forces at time t (s); the world's kinematics are current.
   void apply(const World& w, double t, ForceAccumulator& acc) {
@@ -149,8 +149,6 @@ class ForceElement {
   virtual void do_state_derivative(const World&, double, ConstVecRef, VecRef zdot) const { zdot.setZero(); }
   virtual bool do_accept_step(const World&, double) { return false; }
   virtual std::vector<AddedInertia> do_added_inertias() const { return {}; }
-  /// An element that wraps another counts the inner one's changes too.
-  virtual std::uint64_t do_inner_changes() const { return 0; }
   std::string name_;
   bool enabled_ = true;
   std::uint64_t changes_ = 0;
