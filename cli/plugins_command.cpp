@@ -110,10 +110,14 @@ int plugins(const PluginsOptions& options, std::ostream& out, std::ostream& err)
     ordered_json actors = ordered_json::array();
     for (const auto& a : reg.actors()) {
       const auto& m = *a.manifest;
+      ordered_json nonzero = ordered_json::array();
+      for (const auto& r : m.nonzero_when) nonzero.push_back({{"setting", r.setting}, {"when_given", r.when_given}});
       actors.push_back({{"name", m.name}, {"target", plugin::to_string(m.target)}, {"description", m.description},
                         {"file", a.origin}, {"settings", settings_json(m.settings)},
                         {"observables", observables_json(m.observables)},
-                        {"driven_observable", m.driven_observable}, {"rate_setting", m.rate_setting}});
+                        {"driven_observable", m.driven_observable}, {"rate_setting", m.rate_setting},
+                        {"line_rate_setting", m.line_rate_setting}, {"one_of", m.one_of},
+                        {"nonzero_when", nonzero}, {"rate_capacity", m.rate_capacity}});
     }
     root["actors"] = actors;
     ordered_json forces = ordered_json::array();

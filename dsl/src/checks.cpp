@@ -299,6 +299,41 @@ void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnost
       out.warning("L10", doc.scenario.stop->loc, "the stop condition is already true at t = 0: the scenario ends at once");
   }
 
+  // L19: the hook blocks hang on the hoists the verdict judges. Without `rigging` the planned
+  // hook loads leave their weight out, and the DAF reads it as dynamic amplification (two 25 t
+  // hook blocks under a 300 t block: DAF 1.17 at rest).
+  if (doc.model.lift.present) {
+    const auto setting = [&](const char* name) -> const Setting* {
+      for (const Setting& st : doc.model.lift.settings)
+        if (st.name == name) return &st;
+      return nullptr;
+    };
+    const Setting* load = setting("load");
+    if (load && !setting("rigging")) {
+      std::vector<std::string> hooks;
+      double mass = 0;
+      for (const Capacities& c : doc.model.capacities) {
+        const bool hoist = c.kind == TargetKind::wire &&
+                           std::any_of(c.settings.begin(), c.settings.end(), [](const Setting& st) { return st.name == "SWL"; });
+        const Wire* w = hoist ? doc.model.wire(c.entity) : nullptr;
+        const Body* b = w ? doc.model.body(w->to_body) : nullptr;
+        if (!b || b->fixed || b->name == load->symbol || std::find(hooks.begin(), hooks.end(), b->name) != hooks.end())
+          continue;
+        hooks.push_back(b->name);
+        mass += b->mass;
+      }
+      if (!hooks.empty()) {
+        std::ostringstream list, t;
+        for (std::size_t i = 0; i < hooks.size(); ++i) list << (i ? ", " : "") << hooks[i];
+        t << mass / 1000.0;
+        out.warning("L19", load->loc,
+                    "the hoists also carry " + list.str() + " (" + t.str() + " t), which 'rigging' does not count: "
+                    "the planned hook loads leave them out and the DAF check reads their weight as dynamic load",
+                    "add 'rigging = " + t.str() + " t' (with the slings' and loaders' masses, if any) to the lift block");
+      }
+    }
+  }
+
   // L11: without a stop condition every end condition needs a time bound or a planned end.
   // A stop condition that failed to resolve (already an error) still counts as written.
   if (!doc.scenario.stop && !doc.scenario.stop_loc.valid())

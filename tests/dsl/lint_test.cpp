@@ -108,6 +108,11 @@ const std::vector<Case>& cases() {
        {{E, "L07", 7, 46, "'rate' 2 deg/s exceeds joint 'J1''s max_rate 1 deg/s",
          "lower the rate, or raise the capacity in the joint block if the crane allows it"},
         {E, "L07", 8, 51, "the hook speed of 'line_speed' 10 m/min exceeds wire 'W1''s max_rate 5 m/min"}}},
+      {"rigging.scn",
+       {{W, "L19", 7, 15,
+         "the hoists also carry Hook (25 t), which 'rigging' does not count: the planned hook loads leave them out "
+         "and the DAF check reads their weight as dynamic load",
+         "add 'rigging = 25 t' (with the slings' and loaders' masses, if any) to the lift block"}}},
       {"inertia.scn",
        {{E, "L17", 2, 32,
          "inertia is not physical: the moments of body 'B' violate the triangle inequality (1, 1, 5 kg.m^2)"}}},
