@@ -278,7 +278,9 @@ std::uint64_t World::element_changes() const {
 bool World::forces_at(double t, ConstVecRef x) const {
   if (!forces_current_ || t != t_forces_ || x.size() != x_forces_.size()) return false;
   // Every armed condition asks this at every step: a plain compare of the bytes.
-  if (std::memcmp(x.data(), x_forces_.data(), sizeof(double) * static_cast<std::size_t>(x.size())) != 0) return false;
+  if (x.size() > 0 &&
+      std::memcmp(x.data(), x_forces_.data(), sizeof(double) * static_cast<std::size_t>(x.size())) != 0)
+    return false;
   return element_changes() == changes_forces_;
 }
 
