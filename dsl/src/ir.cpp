@@ -1,5 +1,7 @@
 #include "scn/dsl/ir.hpp"
 
+#include <algorithm>
+
 namespace scn::dsl {
 
 const char* to_string(JointKind k) {
@@ -42,6 +44,18 @@ const Setting* Action::setting(const std::string& n) const {
   for (const auto& s : settings)
     if (s.name == n) return &s;
   return nullptr;
+}
+
+std::optional<double> driven_rate(const plugin::ActorManifest& m, const Action& a, const Model& model) {
+  if (!m.rate_setting.empty())
+    if (const Setting* s = a.setting(m.rate_setting)) return s->value;
+  // A wire's line speed at the drum is n times the rate of its unstretched length.
+  if (!m.line_rate_setting.empty())
+    if (const Setting* s = a.setting(m.line_rate_setting)) {
+      const Wire* w = model.wire(a.target);
+      return s->value / static_cast<double>(w ? std::max(1, w->parts) : 1);
+    }
+  return std::nullopt;
 }
 
 const Action* Scenario::action(const std::string& id) const {

@@ -487,12 +487,7 @@ class Planner {
       p.note = "start depends on state";
     }
     const plugin::ActorManifest* m = manifests_.actor(a.actor_kind);
-    if (m && !m->rate_setting.empty())
-      if (const Setting* s = a.setting(m->rate_setting)) p.rate = s->value;
-    // A wire's line speed at the drum is n times the rate of its unstretched length.
-    if (m && !p.rate && !m->line_rate_setting.empty())
-      if (const Setting* s = a.setting(m->line_rate_setting))
-        if (const Wire* w = doc_.model.wire(a.target)) p.rate = s->value / static_cast<double>(std::max(1, w->parts));
+    if (m) p.rate = driven_rate(*m, a, doc_.model);
     if (m && !m->driven_observable.empty() && !a.target.empty()) {
       p.driven = a.target + "." + (a.target_kind == TargetKind::wire ? "length"
                                    : doc_.model.joint(a.target) &&

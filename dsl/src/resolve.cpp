@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -2050,14 +2051,13 @@ void Resolver::drive_rules(const plugin::ActorManifest& m, const Action& act, co
   const Wire* w = doc_.model.wire(act.target);
   const std::optional<double> cap = j ? j->max_rate : w ? w->max_rate : std::nullopt;
   if (!cap) return;
+  const std::optional<double> driven = driven_rate(m, act, doc_.model);
+  if (!driven || std::abs(*driven) <= *cap) return;
+  const double value = std::abs(*driven);
   const Setting* rate = m.rate_setting.empty() ? nullptr : act.setting(m.rate_setting);
-  const Setting* line = m.line_rate_setting.empty() ? nullptr : act.setting(m.line_rate_setting);
-  if (!rate && !line) return;
-  const double parts = w ? std::max(1, w->parts) : 1.0;
-  const double value = rate ? std::abs(rate->value) : std::abs(line->value) / parts;
-  if (value <= *cap) return;
+  const Setting* line = rate ? nullptr : act.setting(m.line_rate_setting);
   const bool angle = j && j->kind == JointKind::revolute;
-  const double unit = angle ? 3.14159265358979323846 / 180.0 : 1.0 / 60.0;
+  const double unit = angle ? std::numbers::pi / 180.0 : 1.0 / 60.0;
   const std::string u = angle ? " deg/s" : " m/min";
   const std::string what = rate ? "'" + m.rate_setting + "' " : "the hook speed of '" + m.line_rate_setting + "' ";
   diags_.error("L07", (rate ? rate : line)->loc,

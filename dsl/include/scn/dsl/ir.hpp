@@ -284,6 +284,11 @@ struct Scenario {
   const Guard* guard(const std::string& id) const;
 };
 
+/// The rate an action moves its target at, signed: the manifest's rate setting, or its line-rate
+/// setting divided by the target wire's parts (plugin::driven_rate reads the same declarations
+/// at run time); nullopt when the action gives neither. For the plan and the capacity check.
+std::optional<double> driven_rate(const plugin::ActorManifest& m, const Action& a, const Model& model);
+
 struct Document {
   Model model;
   Scenario scenario;
