@@ -13,8 +13,10 @@
 //             around it, so trial stages and rejected steps never enter it, and the history
 //             does not depend on the integrator's step). The last partial interval, from the
 //             newest sample to t, uses the current velocity (trapezoid).
-//             state_space: the file's realisation per degree-of-freedom pair as continuous
-//             states of the element, ż = A z + B ξ̇_j, μ_i = Σ_j C z + D ξ̇_j.
+//             state_space: a realisation per degree-of-freedom pair as continuous states
+//             of the element, ż = A z + B ξ̇_j, μ_i = Σ_j C z + D ξ̇_j; fitted to the file's
+//             A(ω), B(ω) (radiation_fit.hpp) or the file's own; refused when unstable or
+//             not passive.
 //   restoring on: buoyancy ρ g ∇ at the body-fixed centre of buoyancy plus the linear
 //             restoring C' ξ, where C' is the file's C with the terms of a body-fixed weight
 //             and buoyancy removed; the weight itself comes from the gravity module at the
@@ -38,11 +40,14 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <limits>
 
 #include "../common/body_util.hpp"
 #include "bem.hpp"
 #include "modules.hpp"
+#include "radiation_fit.hpp"
 
 namespace scn::plugins {
 namespace {
@@ -60,10 +65,17 @@ struct HydroParams {
   mbd::Vec3 point = mbd::Vec3::Zero();  // BEM reference point, user frame
   double rho = 1025.0, g = 9.80665, level = 0.0;
   Radiation radiation = Radiation::convolution;
+  bool realisation_from_file = false;
   bool restoring = true;
   double memory = 60.0, memory_step = 0.05;
   Vec6b linear = Vec6b::Zero(), quadratic = Vec6b::Zero();
 };
+
+std::string fmt_g(double v) {
+  std::ostringstream os;
+  os << std::setprecision(3) << v;
+  return os.str();
+}
 
 /// Stiffness of a vertical force f (N, + up) at a body point r about the reference point, for
 /// small rotations a: δM = −K a with K = f (r_z I − r ẑᵀ) (rows: moments, columns: rotations).
@@ -94,7 +106,7 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
                          "the hydrostatic module");
     }
     if (p.radiation == Radiation::convolution) build_convolution(*kernel, *kernel_time);
-    if (p.radiation == Radiation::state_space) build_state_space(b);
+    if (p.radiation == Radiation::state_space) build_state_space(data, ib);
     build_excitation(data, b, env);
   }
 
@@ -154,22 +166,46 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
     pos_ = n_;
   }
 
-  void build_state_space(const marine::BemBody& b) {
-    if (b.state_space.empty())
-      throw SettingError(p_.who + ": the file has no state-space realisation of the radiation kernel; use "
-                         "radiation = convolution");
-    // Pairs with a negligible kernel are left out (the yaw fit of an axisymmetric body is noise
-    // and need not be stable); a realisation with an eigenvalue of A not in the left half-plane
-    // is refused: it would grow without bound.
-    double kmax = 0.0;
-    for (const auto& s : b.state_space) kmax = std::max(kmax, std::abs(s.C.dot(s.B)) + std::abs(s.D));
+  void build_state_space(const marine::BemData& data, int ib) {
+    const marine::BemBody& b = data.bodies[static_cast<size_t>(ib)];
+    std::vector<marine::StateSpacePair> pairs;
+    if (p_.realisation_from_file) {
+      if (b.state_space.empty())
+        throw SettingError(p_.who + ": the file has no state-space realisation of the radiation kernel; use "
+                           "realisation = fit (the default) or radiation = convolution");
+      // Pairs with a negligible kernel are left out (the yaw fit of an axisymmetric body is
+      // noise and need not be stable).
+      double kmax = 0.0;
+      for (const auto& s : b.state_space) kmax = std::max(kmax, std::abs(s.C.dot(s.B)) + std::abs(s.D));
+      for (const auto& s : b.state_space)
+        if (std::abs(s.C.dot(s.B)) + std::abs(s.D) > 1e-6 * kmax) pairs.push_back(s);
+    } else {
+      try {
+        pairs = marine::fit_radiation(data, ib).pairs;
+      } catch (const marine::BemError& e) {
+        throw SettingError(p_.who + ": " + e.what());
+      }
+    }
+    // A realisation with an eigenvalue of A not in the left half-plane would grow without
+    // bound; one that is not passive feeds energy into the body (a free body drifts away).
+    const char* fix = p_.realisation_from_file ? "use realisation = fit (the default) or radiation = convolution"
+                                               : "use radiation = convolution";
+    for (const auto& s : pairs)
+      if (s.A.eigenvalues().real().maxCoeff() >= 0.0)
+        throw SettingError(p_.who + ": the state-space realisation of K" + std::to_string(s.i + 1) +
+                           std::to_string(s.j + 1) + " is unstable; " + fix);
+    const double w_lo = data.omega.front() > 0.0 ? data.omega.front() : data.omega[1];
+    const marine::Passivity pv = marine::passivity(pairs, w_lo / 100.0, 10.0 * data.omega.back());
+    if (pv.worst < -1e-4) {
+      static const char* const dof[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+      throw SettingError(p_.who + ": the " + (p_.realisation_from_file ? "file's" : "fitted") +
+                         " state-space realisation of the radiation memory is not passive: at ω = " +
+                         fmt_g(pv.omega) + " rad/s it feeds energy into " + dof[pv.dof] +
+                         " (the Hermitian part of K(iω) has an eigenvalue of " + fmt_g(pv.worst) +
+                         " of its largest value), so the body would be driven, not damped; " + fix);
+    }
     int off = 0;
-    for (const auto& s : b.state_space) {
-      if (!(std::abs(s.C.dot(s.B)) + std::abs(s.D) > 1e-6 * kmax)) continue;
-      const Eigen::VectorXcd ev = s.A.eigenvalues();
-      if (ev.real().maxCoeff() >= 0.0)
-        throw SettingError(p_.who + ": the file's state-space realisation of K" + std::to_string(s.i + 1) +
-                           std::to_string(s.j + 1) + " is unstable; use radiation = convolution");
+    for (const auto& s : pairs) {
       Ss q{s.i, s.j, off, static_cast<int>(s.A.rows()), s.A, p_.rho * s.B, s.C, p_.rho * s.D};
       off += q.n;
       ss_.push_back(std::move(q));
@@ -456,8 +492,11 @@ class HydrodynamicModule final : public ForceModuleKind {
         quantity("body_index", d::none).default_value(1).min(1).describe("body of the file (1 = body1)"),
         vector3("point", d::length).describe("the BEM reference point in the body's frame (m); default origin"),
         symbol("radiation", {"convolution", "state_space", "off"}).describe(
-            "radiation memory: convolution of K with the velocity history (default), the file's state-space "
-            "realisation, or none"),
+            "radiation memory: convolution of K with the velocity history (default), a state-space "
+            "realisation (continuous states of the module), or none"),
+        symbol("realisation", {"fit", "file"}).describe(
+            "radiation = state_space: fitted to the file's A(ω), B(ω) (default; stable, passive, no damping at "
+            "zero frequency) or the file's own realisation (refused when unstable or not passive)"),
         symbol("kernel", {"file", "damping"}).describe(
             "K(t): the file's impulse response (default) or the cosine transform of B(ω)"),
         quantity("memory", d::time).default_value(60.0).min(0.1).describe("convolution memory T (s)"),
@@ -513,6 +552,7 @@ class HydrodynamicModule final : public ForceModuleKind {
     p.level = env.sea.present ? env.sea.level : 0.0;
     const std::string rad = sym("radiation", "convolution");
     p.radiation = rad == "off" ? Radiation::off : rad == "state_space" ? Radiation::state_space : Radiation::convolution;
+    p.realisation_from_file = sym("realisation", "fit") == "file";
     p.restoring = sym("restoring", "on") == "on";
     p.memory = number_or_default(m_.settings, s, "memory");
     p.memory_step = number_or_default(m_.settings, s, "memory_step");

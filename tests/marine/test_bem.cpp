@@ -2,11 +2,15 @@
 // below the still-water level) and small WAMIT files written here.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "bem.hpp"
+#include "radiation_fit.hpp"
 
 namespace scn::marine {
 namespace {
@@ -184,5 +188,87 @@ TEST(Wamit, BadLineNamesFileAndLine) {
   }
 }
 
+
+// The state-space fit of the sphere's radiation (frequency domain, poles shared within the
+// coupled surge–pitch and sway–roll blocks). The file's data approach an irregular frequency
+// near 12 rad/s (A33 rises past A∞ at 10.7 rad/s); the fitted band stops where every pair fits
+// within 2 %, well above the wave frequencies (at least 6 rad/s, a 1 s period). In it every
+// pair is within 2 % of K̂(iω) = B + iω (A − A∞); every pole is in the left half-plane; the
+// passivity compensation is under 2 % of the pair's peak and gives no damping at zero
+// frequency; the assembled 6×6 is passive.
+TEST(RadiationFit, SphereFitIsStablePassiveAndClose) {
+  REQUIRE_SPHERE();
+  const BemData& d = sphere();
+  const RadiationFit f = fit_radiation(d, 0);
+  ASSERT_EQ(f.report.size(), 9u);  // 11 15 51 55, 22 24 42 44, 33 (yaw is noise)
+  for (const PairFit& r : f.report) {
+    EXPECT_LE(r.error, 0.02) << "K" << r.i + 1 << r.j + 1;
+    EXPECT_LE(r.shift, 0.02) << "K" << r.i + 1 << r.j + 1;
+    EXPECT_LE(r.order, 10);
+  }
+  for (const StateSpacePair& s : f.pairs) {
+    EXPECT_LT(s.A.eigenvalues().real().maxCoeff(), 0.0) << "K" << s.i + 1 << s.j + 1;
+    const double dc = s.D - s.C.dot(s.A.partialPivLu().solve(s.B));
+    EXPECT_NEAR(dc, 0.0, 1e-9 * std::abs(s.C.dot(s.B))) << "K" << s.i + 1 << s.j + 1;  // no damping at ω = 0
+  }
+  EXPECT_GE(f.passivity.worst, -1e-6);
+  EXPECT_GE(passivity(f.pairs, 1e-4, 200.0).worst, -1e-6);
+  EXPECT_GE(f.max_frequency, 6.0);
+  EXPECT_LT(f.max_frequency, 10.7);
+  // Against the data in heave, independently of the fit's own report, over the band.
+  double err = 0.0, peak = 0.0;
+  for (size_t k = 0; k < d.omega.size() && d.omega[k] <= f.max_frequency; ++k) {
+    const Mat66c ref = radiation_response(d.bodies[0], d.omega[k], k), fit = response(f.pairs, d.omega[k]);
+    err = std::max(err, std::abs(fit(2, 2) - ref(2, 2)));
+    peak = std::max(peak, std::abs(ref(2, 2)));
+  }
+  EXPECT_LT(err, 0.02 * peak);
+}
+
+// The fit's impulse response C e^{At} B follows the file's K(t), which the fit never saw, within
+// 3.5 % of its peak from t = 0.5 s on, for heave, surge and pitch. Near t = 0 they differ by up
+// to 20 %: K(0) = (2/π) ∫ B dω holds the damping above the fitted frequencies.
+TEST(RadiationFit, FitFollowsTheFileImpulseResponse) {
+  REQUIRE_SPHERE();
+  const BemBody& b = sphere().bodies[0];
+  int checked = 0;
+  for (const auto& s : fit_radiation(sphere(), 0).pairs) {
+    if (s.i != s.j || (s.i != 0 && s.i != 2 && s.i != 4)) continue;
+    Eigen::VectorXd z = s.B;
+    const double h = 1e-3;
+    double kmax = 0.0, late = 0.0, first = 0.0;
+    size_t n = 0;
+    for (double t = 0.0; n < b.irf_time.size(); t += h) {
+      if (std::abs(t - b.irf_time[n]) < 0.5 * h) {
+        const double e = std::abs(s.C.dot(z) - b.irf[n](s.i, s.j));
+        kmax = std::max(kmax, std::abs(b.irf[n](s.i, s.j)));
+        if (n == 0) first = e;
+        if (t >= 0.5) late = std::max(late, e);
+        ++n;
+      }
+      const Eigen::VectorXd k1 = s.A * z, k2 = s.A * (z + 0.5 * h * k1), k3 = s.A * (z + 0.5 * h * k2),
+                            k4 = s.A * (z + h * k3);
+      z += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    EXPECT_LT(late, 0.035 * kmax) << "pair " << s.i + 1 << s.j + 1;
+    EXPECT_LT(first, 0.2 * kmax) << "pair " << s.i + 1 << s.j + 1;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
+// The file's own realisation (order 2) is not passive: its surge and sway pairs have a negative
+// damping at zero frequency (Re K̂11(0) = −13.5 m³/s against 0 in the data), so the module
+// refuses it with the reason and the way out.
+TEST(RadiationFit, FileRealisationOfTheSphereIsNotPassive) {
+  REQUIRE_SPHERE();
+  std::vector<StateSpacePair> kept;
+  for (const auto& s : sphere().bodies[0].state_space)
+    if (std::abs(s.C.dot(s.B)) > 1.0) kept.push_back(s);  // without the yaw noise (1e-8)
+  const Passivity p = passivity(kept, 5e-4, 100.0);
+  EXPECT_LT(p.worst, -0.01);
+  EXPECT_LT(p.omega, 0.01);
+  EXPECT_LT(response(kept, 1e-4)(0, 0).real(), -10.0);
+}
 }  // namespace
 }  // namespace scn::marine

@@ -182,8 +182,7 @@ TEST(Hydrodynamic, ResponseIndependentOfTheIntegratorStep) {
 }
 
 // The kernel from the cosine transform of B(ω) gives the decay of the file's impulse response
-// (within 2 cm of a 1 m release); the file's state-space realisation (order 2 in heave) within
-// 5 cm.
+// (within 2 cm of a 1 m release); the state-space fit within 2 cm.
 TEST(Hydrodynamic, KernelSourcesAgree) {
   REQUIRE_SPHERE();
   Settings s_damp, s_ss;
@@ -196,7 +195,7 @@ TEST(Hydrodynamic, KernelSourcesAgree) {
   const auto zc = heave(c, "rk4", 0.01, 15.0, 0.25);
   for (size_t n = 0; n < za.size(); ++n) {
     EXPECT_NEAR(za[n], zb[n], 0.02) << "t = " << 0.25 * n;
-    EXPECT_NEAR(za[n], zc[n], 0.05) << "t = " << 0.25 * n;
+    EXPECT_NEAR(za[n], zc[n], 0.02) << "t = " << 0.25 * n;
   }
 }
 
@@ -292,6 +291,58 @@ TEST(Hydrodynamic, ClearErrors) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("heading"), std::string::npos) << e.what();
   }
+  // The file's state-space realisation, which is not passive.
+  Settings ss;
+  ss.set("file", sym(SCN_SPHERE_H5));
+  ss.set("radiation", sym("state_space"));
+  ss.set("realisation", sym("file"));
+  try {
+    (void)registry().create_force("hydrodynamic", w, "hydro", t, ss, env);
+    FAIL();
+  } catch (const std::exception& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("the file's state-space realisation of the radiation memory is not passive"), std::string::npos) << m;
+    EXPECT_NE(m.find("use realisation = fit"), std::string::npos) << m;
+  }
+}
+
+
+// In a regular wave from ahead the sphere surges, heaves and pitches, and a free body drifts
+// with the mean velocity its start gives it (no restoring in surge). The state-space option
+// (fitted to the file's A(ω), B(ω): stable, passive, no damping at zero frequency) follows the
+// convolution of the file's kernel within 0.5 m of surge over 80 s, 2 cm of heave and 0.003 of
+// the pitch quaternion. The file's own order-2 realisation has a negative damping at zero
+// frequency in surge; with it the drift grew to 237 m at 8 m/s (against 57 m at 0.6 m/s), and
+// it is now refused (RadiationFit.FileRealisationOfTheSphereIsRefused).
+TEST(Hydrodynamic, StateSpaceInAWaveFollowsTheConvolution) {
+  REQUIRE_SPHERE();
+  std::vector<mbd::VecX> runs[2];
+  int r = 0;
+  for (const char* mode : {"convolution", "state_space"}) {
+    Settings s;
+    s.set("radiation", sym(mode));
+    Float f{s, std::make_shared<OneWave>(1.0, 0.8, 9.80665)};
+    solve::IntegratorOptions o;
+    o.step = 0.01;
+    auto integ = solve::make_integrator("rk4", *f.sys, o);
+    integ->reset(0.0, f.world.initial_state());
+    for (double t = 0; t <= 80.0 + 1e-9; t += 1.0) {
+      integ->advance(t);
+      runs[r].push_back(integ->state().head(13));
+    }
+    ++r;
+  }
+  double surge = 0.0, heave_d = 0.0, pitch = 0.0;
+  for (size_t n = 0; n < runs[0].size(); ++n) {
+    surge = std::max(surge, std::abs(runs[0][n](0) - runs[1][n](0)));
+    heave_d = std::max(heave_d, std::abs(runs[0][n](2) - runs[1][n](2)));
+    pitch = std::max(pitch, std::abs(runs[0][n](5) - runs[1][n](5)));
+  }
+  EXPECT_GT(std::abs(runs[0].back()(0)), 20.0);  // it does drift
+  EXPECT_LT(surge, 0.5);
+  EXPECT_LT(heave_d, 0.02);
+  EXPECT_LT(pitch, 3e-3);
+  EXPECT_LT(std::abs(runs[1].back()(10)), 1.5);  // surge velocity stays that of the drift
 }
 
 }  // namespace
