@@ -5,6 +5,8 @@
 // a reset run repeats the first byte for byte.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -69,7 +71,7 @@ std::string sphere_scenario(const std::string& radiation) {
          "  radiation = " + radiation + "\n"
          "  restoring = on\n"
          "}\n"
-         "init { Sphere.position = [0, 0, 1] m }\n"
+         "init { statics = off  Sphere.position = [0, 0, 1] m }\n"
          "action Decay \"Free heave decay\" {\n"
          "  start at 0 s\n"
          "  do normal\n"
@@ -121,6 +123,9 @@ TEST_P(HydroScenario, HeavePeriodAndReplay) {
   ASSERT_TRUE(r.ok) << r.error;
   std::vector<double> t, z;
   column(l.dir / "a" / "timeseries.csv", "Sphere.z", t, z);
+  ASSERT_FALSE(z.empty());
+  EXPECT_NEAR(z.front(), 1.0, 1e-9) << "released 1 m above the equilibrium";
+  EXPECT_LT(*std::min_element(z.begin(), z.end()), -0.3) << "it falls through the equilibrium";
   std::vector<double> up;
   for (std::size_t n = 1; n < z.size(); ++n)
     if (z[n - 1] < 0.0 && z[n] >= 0.0) up.push_back(t[n - 1] + (t[n] - t[n - 1]) * z[n - 1] / (z[n - 1] - z[n]));

@@ -198,6 +198,30 @@ TEST(Examples, TableThreeJ1EffortIsTheStaticMoment) {
   EXPECT_NEAR(effort, moment + damping + wire_damping, 1e-6 * moment) << "moment " << moment;
 }
 
+// examples/sphere_heave_decay.scn does what its header says: the sphere starts 1 m above its
+// equilibrium (the statics are off, or they would start it at rest), oscillates at the natural
+// period it names (4.37 s) and its motion decays.
+TEST(Examples, SphereHeaveDecayReleasesAndDecays) {
+  const ExampleRun r = run_example("sphere_heave_decay.scn", 0.01);
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  const Series s(r.out / "timeseries.csv");
+  const std::size_t ct = s.col("time"), cz = s.col("Sphere.z");
+  ASSERT_LT(cz, s.names.size());
+  ASSERT_GT(s.rows.size(), 100u);
+  EXPECT_NEAR(s.rows.front()[cz], 1.0, 1e-9);
+  std::vector<double> up;
+  double early = 0.0, late = 0.0;
+  for (std::size_t n = 1; n < s.rows.size(); ++n) {
+    const double z0 = s.rows[n - 1][cz], z1 = s.rows[n][cz], t0 = s.rows[n - 1][ct], t1 = s.rows[n][ct];
+    if (z0 < 0.0 && z1 >= 0.0) up.push_back(t0 + (t1 - t0) * z0 / (z0 - z1));
+    if (t1 < 10.0) early = std::max(early, std::abs(z1));
+    if (t1 >= 30.0) late = std::max(late, std::abs(z1));
+  }
+  ASSERT_GE(up.size(), 3u);
+  EXPECT_NEAR((up[2] - up[0]) / 2.0, 4.37, 0.05);
+  EXPECT_LT(late, 0.03 * early);  // 2 % left after 30 s (seven periods)
+}
+
 TEST(Examples, SameInputSameBytes) {
   const ExampleRun a = run_example("double_pendulum.scn", 0.1);
   const std::string first[3] = {slurp(a.out / "timeseries.csv"), slurp(a.out / "events.jsonl"),
