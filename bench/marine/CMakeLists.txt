@@ -13,6 +13,7 @@ if(benchmark_FOUND)
   add_executable(scn_bench_hydrostatic bench_hydrostatic.cpp)
   target_link_libraries(scn_bench_hydrostatic PRIVATE scn_plugin scn_marine_static scn_forces_static scn_env scn_solve
                                                       scn_mbd benchmark::benchmark)
+  target_compile_definitions(scn_bench_hydrostatic PRIVATE SCN_SPHERE_H5="${SCN_SPHERE_H5}")
   scn_warnings(scn_bench_hydrostatic)
   target_compile_options(scn_bench_hydrostatic PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()

@@ -2,6 +2,14 @@
 //   BM_HydrostaticEvaluation/<hull>/<surface>  one force evaluation (World::update)
 //   BM_HydrostaticStep/<hull>/<surface>        one RK4 step (4 evaluations + dynamics);
 //                                              counter sim_s_per_s = speed against real time
+//   BM_FloatingBody/<hull>/<surface>           the same body with the hydrodynamic module as
+//                                              well (restoring from the hydrostatics): A∞,
+//                                              the 6×6 radiation convolution over 60 s of
+//                                              memory (50 ms history) and the excitation of
+//                                              the sea's 100 components (always in the waves;
+//                                              <surface> is the hydrostatics' clip); the coefficients are
+//                                              the sphere's (sphere.h5) on both hulls, a
+//                                              timing case, not a physical pairing
 // Hulls: the 100 × 30 × 6 m box barge (12 triangles calm; 5 m panels, 688 triangles, under
 // waves) and a UV sphere of radius 10 m with 5 000 triangles read from an OBJ file. Surface:
 // calm, or incident JONSWAP waves (Hs 2 m, Tp 8 s, 100 components) evaluated at every vertex.
@@ -85,7 +93,7 @@ struct Floating {
   Eigen::VectorXd x;
 };
 
-Floating make(bool mesh, bool waves) {
+Floating make(bool mesh, bool waves, bool hydrodynamic = false) {
   Floating f;
   f.world = std::make_unique<mbd::World>();
   mbd::MultibodySpec s;
@@ -127,9 +135,17 @@ Floating make(bool mesh, bool waves) {
     if (waves) hs.set("panel", panel);
   }
   if (waves) hs.set("surface", sym("incident"));
-  const plugin::Environment& env = environment(waves);
+  // With the hydrodynamic module the sea always has its waves (the excitation); `waves` then
+  // chooses the hydrostatics' surface only: calm, or the incident wave.
+  const plugin::Environment& env = environment(waves || hydrodynamic);
   f.world->add_force(registry().create_force("hydrostatic", *f.world, "H", t, hs, env));
   f.world->add_force(registry().create_force("gravity", *f.world, "G", {}, {}, env));
+  if (hydrodynamic) {
+    plugin::Settings ds;
+    ds.set("file", sym(SCN_SPHERE_H5));
+    ds.set("restoring", sym("off"));
+    f.world->add_force(registry().create_force("hydrodynamic", *f.world, "D", t, ds, env));
+  }
   f.x = f.world->initial_state();
   f.x(2) = 0.05;  // just off equilibrium, slightly heeled
   const Eigen::Quaterniond q(Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitX()));
@@ -147,8 +163,8 @@ void BM_HydrostaticEvaluation(benchmark::State& state) {
   }
 }
 
-void BM_HydrostaticStep(benchmark::State& state) {
-  Floating f = make(state.range(0) != 0, state.range(1) != 0);
+void step(benchmark::State& state, bool hydrodynamic) {
+  Floating f = make(state.range(0) != 0, state.range(1) != 0, hydrodynamic);
   solve::WorldSystem sys(*f.world);
   solve::IntegratorOptions o;
   o.step = 0.01;
@@ -162,6 +178,9 @@ void BM_HydrostaticStep(benchmark::State& state) {
   state.counters["sim_s_per_s"] = benchmark::Counter(0.01 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+void BM_HydrostaticStep(benchmark::State& state) { step(state, false); }
+void BM_FloatingBody(benchmark::State& state) { step(state, true); }
+
 void args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"mesh5000", "incident"});
   for (int mesh : {0, 1})
@@ -170,6 +189,7 @@ void args(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_HydrostaticEvaluation)->Apply(args)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_HydrostaticStep)->Apply(args)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FloatingBody)->Apply(args)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

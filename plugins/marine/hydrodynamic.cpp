@@ -38,6 +38,7 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <array>
 #include <complex>
 #include <filesystem>
 #include <iomanip>
@@ -84,6 +85,84 @@ Eigen::Matrix3d point_force_stiffness(double f, const Eigen::Vector3d& r) {
   K.col(2) -= f * r;
   return K;
 }
+
+/// cos θ_c(t), sin θ_c(t) of the wave components, θ_c(t) = ω_c t + θ0_c. An accepted step
+/// anchors them exactly at its time (one sincos per component per step); an evaluation at
+/// t = t_ref + Δ rotates the anchor by e^{iω_c Δ}, kept for the last few Δ (a step's stages
+/// repeat them: Δ = h/2, h), with Δ matched within a few ulp of t (the phase then differs by
+/// ω·1e-15 t, round-off). Without an anchor, or going back in time (a restart), the phases are
+/// computed exactly and the table is cleared, so a replay repeats the first run's bytes.
+class WavePhases {
+ public:
+  void assign(Eigen::ArrayXd omega, Eigen::ArrayXd theta0) {
+    omega_ = std::move(omega);
+    theta0_ = std::move(theta0);
+    clear();
+  }
+  void clear() {
+    anchored_ = current_ = false;
+    for (auto& d : deltas_) d.valid = false;
+  }
+  void anchor(double t) {
+    if (anchored_ && t < t_ref_) clear();
+    exact(t, cref_, sref_);
+    t_ref_ = t;
+    anchored_ = true;
+    c_ = cref_;
+    s_ = sref_;
+    t_cur_ = t;
+    current_ = true;
+  }
+  /// Updates cos() and sin() to time t.
+  void at(double t) {
+    if (current_ && t == t_cur_) return;
+    if (anchored_ && t < t_ref_) clear();
+    if (!anchored_) {
+      exact(t, c_, s_);
+    } else {
+      const double d = t - t_ref_, tol = 8.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t));
+      Delta* e = nullptr;
+      for (auto& x : deltas_)
+        if (x.valid && std::abs(x.d - d) <= tol) e = &x;
+      if (!e) {
+        e = &deltas_[next_];
+        next_ = (next_ + 1) % deltas_.size();
+        e->d = d;
+        e->valid = true;
+        e->c.resize(omega_.size());
+        e->s.resize(omega_.size());
+        for (Eigen::Index i = 0; i < omega_.size(); ++i) sincos_(omega_(i) * d, e->s(i), e->c(i));
+      }
+      c_ = cref_ * e->c - sref_ * e->s;
+      s_ = sref_ * e->c + cref_ * e->s;
+    }
+    t_cur_ = t;
+    current_ = true;
+  }
+  const Eigen::ArrayXd& cos() const { return c_; }
+  const Eigen::ArrayXd& sin() const { return s_; }
+
+ private:
+  struct Delta {
+    double d = 0.0;
+    bool valid = false;
+    Eigen::ArrayXd c, s;
+  };
+  static void sincos_(double x, double& s, double& c) {
+    s = std::sin(x);
+    c = std::cos(x);
+  }
+  void exact(double t, Eigen::ArrayXd& c, Eigen::ArrayXd& s) const {
+    c.resize(omega_.size());
+    s.resize(omega_.size());
+    for (Eigen::Index i = 0; i < omega_.size(); ++i) sincos_(omega_(i) * t + theta0_(i), s(i), c(i));
+  }
+  Eigen::ArrayXd omega_, theta0_, cref_, sref_, c_, s_;
+  double t_ref_ = 0.0, t_cur_ = 0.0;
+  bool anchored_ = false, current_ = false;
+  std::array<Delta, 3> deltas_;
+  size_t next_ = 0;
+};
 
 class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
  public:
@@ -215,10 +294,10 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
 
   void build_excitation(const marine::BemData& data, const marine::BemBody& b, const Environment& env) {
     if (!env.sea.present || !env.sea.waves) return;
-    const auto& comps = env.sea.waves->components();
     const size_t nw = data.omega.size(), nh = data.headings.size();
     const double two_pi = 2.0 * M_PI;
-    for (const auto& c : comps) {
+    std::vector<Comp> comps;
+    for (const auto& c : env.sea.waves->components()) {
       Comp e;
       e.omega = c.omega;
       e.k = c.wavenumber;
@@ -269,7 +348,23 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
         e.re(dof) = v.real();
         e.im(dof) = v.imag();
       }
-      comps_.push_back(e);
+      comps.push_back(e);
+    }
+    n_waves_ = static_cast<Eigen::Index>(comps.size());
+    wave_omega_.resize(n_waves_);
+    wave_phase_.resize(n_waves_);
+    wave_kx_.resize(n_waves_);
+    wave_ky_.resize(n_waves_);
+    wave_re_.resize(6, n_waves_);
+    wave_im_.resize(6, n_waves_);
+    for (Eigen::Index i = 0; i < n_waves_; ++i) {
+      const Comp& c = comps[static_cast<size_t>(i)];
+      wave_omega_(i) = c.omega;
+      wave_phase_(i) = c.phase;
+      wave_kx_(i) = c.k * c.cb;
+      wave_ky_(i) = c.k * c.sb;
+      wave_re_.col(i) = c.re;
+      wave_im_.col(i) = c.im;
     }
   }
 
@@ -334,6 +429,7 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
   }
 
   bool do_accept_step(const mbd::World& w, double t) override {
+    if (n_waves_ > 0 && origin_set_) phases_.anchor(t);
     if (p_.radiation != Radiation::convolution || !enabled()) return false;
     const Vec6b u = velocity(w);
     if (!started_ || t < t_start_ || t < t_prev_ - 1e-12) {
@@ -396,6 +492,7 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
       origin_ = pos;
       t_origin_ = t;
       origin_set_ = true;
+      if (n_waves_ > 0) phases_.assign(wave_omega_, -wave_phase_ - wave_kx_ * origin_.x() - wave_ky_ * origin_.y());
     }
     // Radiation memory.
     radiation_.setZero();
@@ -418,10 +515,9 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
     }
     // Excitation.
     excitation_.setZero();
-    for (const Comp& c : comps_) {
-      const double th = c.omega * t - c.phase - c.k * (origin_.x() * c.cb + origin_.y() * c.sb);
-      const double ct = std::cos(th), st = std::sin(th);
-      excitation_ += c.re * ct - c.im * st;
+    if (n_waves_ > 0) {
+      phases_.at(t);
+      excitation_.noalias() = wave_re_ * phases_.cos().matrix() - wave_im_ * phases_.sin().matrix();
     }
     // Viscous damping.
     viscous_ = -(p_.linear.array() + p_.quadratic.array() * u.array().abs()).matrix().cwiseProduct(u);
@@ -472,7 +568,11 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
   // state space
   std::vector<Ss> ss_;
   int nz_ = 0;
-  std::vector<Comp> comps_;
+  // excitation: one column per wave component
+  Eigen::Index n_waves_ = 0;
+  Eigen::ArrayXd wave_omega_, wave_phase_, wave_kx_, wave_ky_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> wave_re_, wave_im_;
+  WavePhases phases_;
   // last evaluation (BEM order)
   Vec6b radiation_ = Vec6b::Zero(), excitation_ = Vec6b::Zero(), restoring_ = Vec6b::Zero(),
         viscous_ = Vec6b::Zero();
