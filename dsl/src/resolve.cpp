@@ -73,6 +73,10 @@ struct Value {
   std::string text;                // symbol path, string, call name
   std::vector<Value> args;         // call arguments
   SourceLoc loc;
+  // A template parameter's value given by an instance argument: where it was written and the
+  // parameter's name. A mismatch found where the template uses it is reported there.
+  SourceLoc given;
+  std::string given_as;
 };
 
 // Names declared inside a template body get the instance prefix.
@@ -181,6 +185,7 @@ class Resolver {
   LoadResult& out_;
   Document& doc_;
   Diagnostics& diags_;
+  std::set<std::pair<int, std::size_t>> reported_given_;  // instance arguments already reported (expect_dim)
   const ManifestRegistry& manifests_;
   const LoadOptions& options_;
   UnitTable units_;
@@ -368,15 +373,19 @@ bool Resolver::expect_dim(const Value& v, Dimension want, const std::string& wha
     return false;
   }
   if (v.dim == want) return true;
+  // A value from an instance argument: reported once, at the argument.
+  const SourceLoc at = v.given.valid() ? v.given : v.loc;
+  const std::string as = v.given.valid() ? " (template parameter '" + v.given_as + "')" : "";
+  if (v.given.valid() && !reported_given_.insert({v.given.file, v.given.offset}).second) return false;
   if (v.bare && !want.dimensionless()) {
-    diags_.error("L08", v.loc, "bare number where a unit is required: " + what + " needs " + describe(want),
+    diags_.error("L08", at, "bare number where a unit is required: " + what + " needs " + describe(want) + as,
                  "write the unit after the number, e.g. '" + fmt_num(v.si) + " " +
                      (want == d::angular_velocity ? "deg/s" : want == d::velocity ? "m/min"
                       : want == d::angle ? "deg" : want == d::time ? "s" : want == d::length ? "m"
                       : want == d::mass ? "t" : want == d::force ? "kN" : want.str()) + "'");
     return false;
   }
-  diags_.error("L08", v.loc, "dimension mismatch: " + what + " needs " + describe(want) + ", got " + describe(v.dim));
+  diags_.error("L08", at, "dimension mismatch: " + what + " needs " + describe(want) + ", got " + describe(v.dim) + as);
   return false;
 }
 
@@ -1846,6 +1855,8 @@ void Resolver::instance(int file, const ast::InstanceDecl& inst) {
     if (v.kind == Value::Kind::invalid) continue;
     if (def->second.kind == Value::Kind::quantity && !expect_dim(v, def->second.dim, "parameter '" + a.key.head + "'"))
       continue;
+    v.given = v.loc;
+    v.given_as = a.key.head;
     def->second = v;
   }
   std::function<void(const ast::Block&)> collect = [&](const ast::Block& b) {

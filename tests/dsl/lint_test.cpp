@@ -108,6 +108,9 @@ const std::vector<Case>& cases() {
        {{E, "L07", 7, 46, "'rate' 2 deg/s exceeds joint 'J1''s max_rate 1 deg/s",
          "lower the rate, or raise the capacity in the joint block if the crane allows it"},
         {E, "L07", 8, 51, "the hook speed of 'line_speed' 10 m/min exceeds wire 'W1''s max_rate 5 m/min"}}},
+      {"template_argument_unit.scn",
+       {{E, "L08", 10, 27,
+         "dimension mismatch: 'share' needs dimensionless, got length (m) (template parameter 'share')"}}},
       {"rigging.scn",
        {{W, "L19", 7, 15,
          "the hoists also carry Hook (25 t), which 'rigging' does not count: the planned hook loads leave them out "
