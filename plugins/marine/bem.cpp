@@ -159,6 +159,7 @@ BemData read_bemio_h5(const std::string& path) {
       throw BemError(path + ": " + root + " has generalised modes (dof != 6), which are not supported");
     const std::string hc = root + "/hydro_coeffs";
     body.added_mass_inf = matrix66(f, hc + "/added_mass/inf_freq");
+    body.has_added_mass_inf = true;
     body.added_mass = matrices(f, hc + "/added_mass/all", nw);
     body.damping = matrices(f, hc + "/radiation_damping/all", nw);
     if (f.exists(hc + "/linear_restoring_stiffness")) {
@@ -299,6 +300,7 @@ BemData read_wamit(const std::string& path_1, const std::string& path_3, double 
     const double scale = std::pow(ulen, radiation_exponent(i, j));
     if (r[0] < 0.0) {
       body.added_mass_inf(i, j) = r[3] * scale;
+      body.has_added_mass_inf = true;
     } else if (r[0] > 0.0) {
       const size_t k = index_of(omega, 2.0 * M_PI / r[0]);
       body.added_mass[k](i, j) = r[3] * scale;

@@ -47,6 +47,7 @@ struct BemBody {
   double volume = 0.0;                           ///< displaced volume ∇ (m³)
 
   Mat66 added_mass_inf = Mat66::Zero();          ///< A∞/ρ
+  bool has_added_mass_inf = false;               ///< the file gives A∞ (WAMIT: rows with PER = −1)
   std::vector<Mat66> added_mass;                 ///< A(ω_k)/ρ, one per frequency
   std::vector<Mat66> damping;                    ///< B(ω_k)/(ρ ω_k)
   Mat66 stiffness = Mat66::Zero();               ///< C/(ρ g)

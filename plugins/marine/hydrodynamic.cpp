@@ -666,6 +666,10 @@ class HydrodynamicModule final : public ForceModuleKind {
     (void)w;
     // Radiation kernel.
     const marine::BemBody& b = data.bodies[static_cast<size_t>(ib)];
+    if (!b.has_added_mass_inf)
+      throw SettingError(who + ": " + file + " has no infinite-frequency added mass A∞ (in a WAMIT .1 file, the "
+                         "rows with PER = −1), which Cummins' equation needs; run the BEM code with the infinite "
+                         "period included, or give its BEMIO .h5 file");
     std::vector<Mat66> K;
     std::vector<double> tk;
     if (p.radiation == Radiation::convolution) {

@@ -158,6 +158,7 @@ TEST(Wamit, ReadsAddedMassDampingAndExcitation) {
   EXPECT_NEAR(d.omega[0], 1.0, 1e-6);  // period 2π s
   EXPECT_NEAR(d.omega[1], 2.0, 1e-6);  // period π s
   const BemBody& b = d.bodies[0];
+  EXPECT_TRUE(b.has_added_mass_inf);
   EXPECT_NEAR(b.added_mass_inf(2, 2), 2.0 * std::pow(L, 3), 1e-12);
   EXPECT_NEAR(b.added_mass[0](2, 2), 2.5 * std::pow(L, 3), 1e-12);
   EXPECT_NEAR(b.damping[0](2, 2), 1.5 * std::pow(L, 3), 1e-12);

@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <complex>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 #include <scn/mbd/forces.hpp>
 #include <scn/plugin/export.hpp>
@@ -290,6 +293,23 @@ TEST(Hydrodynamic, ClearErrors) {
     FAIL();
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("heading"), std::string::npos) << e.what();
+  }
+  // A WAMIT file without the infinite-frequency rows (PER = −1): no A∞.
+  {
+    const auto dir = std::filesystem::temp_directory_path() / ("scn_hydro_noinf_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "b.1") << "   6.283185E+00   3   3  2.500000E+00  1.500000E+00\n"
+                                  "   3.141593E+00   3   3  2.200000E+00  1.000000E+00\n";
+    Settings wm;
+    wm.set("file", sym((dir / "b.1").string()));
+    wm.set("restoring", sym("off"));
+    try {
+      (void)registry().create_force("hydrodynamic", w, "hydro", t, wm, env);
+      FAIL();
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("has no infinite-frequency added mass"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
   }
   // The file's state-space realisation, which is not passive.
   Settings ss;
