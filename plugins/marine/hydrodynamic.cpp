@@ -259,11 +259,21 @@ class Hydrodynamic final : public mbd::ForceElement, public ObservableSource {
       for (const auto& s : b.state_space)
         if (std::abs(s.C.dot(s.B)) + std::abs(s.D) > 1e-6 * kmax) pairs.push_back(s);
     } else {
+      marine::RadiationFit fit;
       try {
-        pairs = marine::fit_radiation(data, ib).pairs;
+        fit = marine::fit_radiation(data, ib);
       } catch (const marine::BemError& e) {
         throw SettingError(p_.who + ": " + e.what());
       }
+      // The fit aims at 2 % of each pair's peak; one that stays far off would be a different
+      // body's radiation.
+      for (const marine::PairFit& r : fit.report)
+        if (r.error > 0.05)
+          throw SettingError(p_.who + ": the state-space fit of K" + std::to_string(r.i + 1) + std::to_string(r.j + 1) +
+                             " stays " + fmt_g(100.0 * r.error) + " % off the file's K(iω) (order " +
+                             std::to_string(r.order) + ", up to " + fmt_g(fit.max_frequency) +
+                             " rad/s); use radiation = convolution");
+      pairs = std::move(fit.pairs);
     }
     // A realisation with an eigenvalue of A not in the left half-plane would grow without
     // bound; one that is not passive feeds energy into the body (a free body drifts away).

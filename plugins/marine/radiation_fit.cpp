@@ -59,39 +59,57 @@ cd evaluate(const Modal& m, cd s) {
 /// the diagonal. Returns the roots of Q, reflected into the left half-plane.
 std::optional<std::vector<cd>> sk_poles(const std::vector<double>& nu, const std::vector<std::vector<cd>>& H,
                                         const std::vector<double>& peak, int n) {
-  const int K = static_cast<int>(nu.size()), E = static_cast<int>(H.size()), np = n - 1, nc = E * np + n;
+  // Each entry's numerator is eliminated by a QR of its own rows [P_e | Q_e | b_e]: the rows of R
+  // below the numerator's columns are the entry's equations for the shared denominator, stacked
+  // over the entries (the "fast" formulation of vector fitting): the cost grows with the number
+  // of entries, not with its cube.
+  const int K = static_cast<int>(nu.size()), E = static_cast<int>(H.size()), np = n - 1, nc = np + n + 1;
+  if (2 * K < nc) return std::nullopt;
   Eigen::VectorXd weight = Eigen::VectorXd::Ones(K), a = Eigen::VectorXd::Zero(n);
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(2 * K * E, nc);
-  Eigen::VectorXd rhs(2 * K * E);
+  std::vector<Eigen::MatrixXd> M(static_cast<size_t>(E), Eigen::MatrixXd(2 * K, nc));
+  Eigen::MatrixXd S(E * n, n + 1);
   std::vector<cd> pw(static_cast<size_t>(n) + 1);
   for (int it = 0; it < 30; ++it) {
-    for (int e = 0; e < E; ++e)
+    Eigen::VectorXd qnorm = Eigen::VectorXd::Zero(n);  // the denominator's columns over all entries
+    for (int e = 0; e < E; ++e) {
+      Eigen::MatrixXd& Me = M[static_cast<size_t>(e)];
       for (int k = 0; k < K; ++k) {
         const cd s(0.0, nu[static_cast<size_t>(k)]);
         cd sm = 1.0;
         for (int m = 0; m <= n; ++m, sm *= s) pw[static_cast<size_t>(m)] = sm;
         const double wk = weight(k) / peak[static_cast<size_t>(e)];
         const cd h = H[static_cast<size_t>(e)][static_cast<size_t>(k)];
-        const int row = 2 * (e * K + k);
         for (int m = 1; m <= np; ++m) {
           const cd v = wk * pw[static_cast<size_t>(m)];
-          M(row, e * np + m - 1) = v.real();
-          M(row + 1, e * np + m - 1) = v.imag();
+          Me(2 * k, m - 1) = v.real();
+          Me(2 * k + 1, m - 1) = v.imag();
         }
         for (int m = 0; m < n; ++m) {
           const cd v = -wk * h * pw[static_cast<size_t>(m)];
-          M(row, E * np + m) = v.real();
-          M(row + 1, E * np + m) = v.imag();
+          Me(2 * k, np + m) = v.real();
+          Me(2 * k + 1, np + m) = v.imag();
         }
         const cd r = wk * h * pw[static_cast<size_t>(n)];
-        rhs(row) = r.real();
-        rhs(row + 1) = r.imag();
+        Me(2 * k, np + n) = r.real();
+        Me(2 * k + 1, np + n) = r.imag();
       }
-    Eigen::VectorXd scale = M.colwise().norm().transpose();
-    for (int c = 0; c < nc; ++c)
-      if (!(scale(c) > 0.0)) scale(c) = 1.0;
-    const Eigen::VectorXd x = (M * scale.cwiseInverse().asDiagonal()).colPivHouseholderQr().solve(rhs);
-    const Eigen::VectorXd a_new = x.tail(n).cwiseQuotient(scale.tail(n));
+      qnorm += Me.middleCols(np, n).colwise().squaredNorm().transpose();
+    }
+    Eigen::VectorXd qscale = qnorm.cwiseSqrt();
+    for (int m = 0; m < n; ++m)
+      if (!(qscale(m) > 0.0)) qscale(m) = 1.0;
+    for (int e = 0; e < E; ++e) {
+      Eigen::MatrixXd& Me = M[static_cast<size_t>(e)];
+      for (int c = 0; c < np; ++c) {
+        const double nrm = Me.col(c).norm();
+        if (nrm > 0.0) Me.col(c) /= nrm;
+      }
+      Me.middleCols(np, n) = Me.middleCols(np, n) * qscale.cwiseInverse().asDiagonal();
+      const Eigen::HouseholderQR<Eigen::MatrixXd> qr(Me);
+      S.middleRows(e * n, n) = qr.matrixQR().block(np, np, n, n + 1).triangularView<Eigen::Upper>();
+    }
+    const Eigen::VectorXd y = S.leftCols(n).colPivHouseholderQr().solve(S.col(n));
+    const Eigen::VectorXd a_new = y.cwiseQuotient(qscale);
     if (!a_new.allFinite()) return std::nullopt;
     const double change = (a_new - a).norm() / std::max(1.0, a_new.norm());
     a = a_new;

@@ -6,6 +6,7 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <unistd.h>
 
 #include <scn/mbd/forces.hpp>
@@ -308,6 +309,35 @@ TEST(Hydrodynamic, ClearErrors) {
       FAIL();
     } catch (const std::exception& e) {
       EXPECT_NE(std::string(e.what()).find("has no infinite-frequency added mass"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
+  }
+  // Radiation data no rational function of modest order follows (a damping with ±50 % noise):
+  // the fit stays far off and the state-space option is refused, naming the pair.
+  {
+    const auto dir = std::filesystem::temp_directory_path() / ("scn_hydro_noisy_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    {
+      std::ofstream f(dir / "n.1");
+      f << "  -1.000000E+00   3   3  2.000000E+00  0.000000E+00\n";
+      std::mt19937 rng(5);
+      std::uniform_real_distribution<double> noise(0.5, 1.5);
+      for (int k = 60; k >= 1; --k) {
+        const double om = 0.1 * k;  // ω = 0.1 … 6 rad/s
+        f << 2.0 * M_PI / om << "   3   3  " << 2.0 - 1.0 / (1.0 + om) << "  " << noise(rng) * std::exp(-om) << "\n";
+      }
+    }
+    Settings ns;
+    ns.set("file", sym((dir / "n.1").string()));
+    ns.set("restoring", sym("off"));
+    ns.set("radiation", sym("state_space"));
+    try {
+      (void)registry().create_force("hydrodynamic", w, "hydro", t, ns, env);
+      FAIL();
+    } catch (const std::exception& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("the state-space fit of K33 stays"), std::string::npos) << m;
+      EXPECT_NE(m.find("use radiation = convolution"), std::string::npos) << m;
     }
     std::filesystem::remove_all(dir);
   }
