@@ -78,7 +78,7 @@ Eval evaluate(const CatenaryLine& l, double H, double V) {
 }
 
 // The solution's reported quantities from a converged (H, V).
-CatenarySolution finish(const CatenaryLine& l, double H, double V, CatenarySolution s) {
+void finish(const CatenaryLine& l, double H, double V, CatenarySolution& s) {
   s.H = H;
   s.V = V;
   const double w = l.weight, L = l.length;
@@ -93,7 +93,6 @@ CatenarySolution finish(const CatenaryLine& l, double H, double V, CatenarySolut
     s.anchor_H = H;
     s.anchor_V = V - w * L;
   }
-  return s;
 }
 
 // Weightless line: a straight elastic bar, tension only.
@@ -146,16 +145,30 @@ std::array<double, 4> catenary_flexibility(const CatenaryLine& line, double H, d
   return {e.J[0], e.J[1], e.J[2], e.J[3]};
 }
 
-CatenarySolution solve_catenary(const CatenaryLine& line_in, double X, double Z, const CatenarySolution* warm,
-                                const CatenaryOptions& o) {
-  CatenaryLine line = line_in;
-  if (Z <= 0.0) line.seabed = false;  // a fairlead at or below the anchor cannot rest a line on the seabed
-  if (line.weight <= 0.0) return straight(line, X, Z);
+void solve_catenary_in_place(const CatenaryLine& line_in, double X, double Z, CatenarySolution& s, bool warm_start,
+                             const CatenaryOptions& o) {
+  // The warm start's data, read before s is overwritten.
+  const double wH = s.H, wV = s.V, wX = s.X, wZ = s.Z;
+  const std::array<double, 4> wJ = s.flexibility;
+  const bool warm = warm_start && s.H > 0.0 && s.regime != CatenarySolution::Regime::straight &&
+                    s.regime != CatenarySolution::Regime::slack_vertical;
+  s = CatenarySolution{};
+  // A fairlead at or below the anchor cannot rest a line on the seabed.
+  CatenaryLine flat;
+  const bool lift = Z <= 0.0 && line_in.seabed;
+  if (lift) {
+    flat = line_in;
+    flat.seabed = false;
+  }
+  const CatenaryLine& line = lift ? flat : line_in;
+  if (line.weight <= 0.0) {
+    s = straight(line, X, Z);
+    return;
+  }
   const double L = line.length, w = line.weight, EA = line.EA;
   const double tol = o.tolerance * L;
   X = std::max(X, 1e-9 * L);
 
-  CatenarySolution s;
   if (line.seabed) {
     const double V0 = vertical_hang(line, Z);
     if (V0 < w * L && X <= L - V0 / w) {  // too slack to lie straight: hangs vertically
@@ -163,7 +176,7 @@ CatenarySolution solve_catenary(const CatenaryLine& line_in, double X, double Z,
       s.V = V0;
       s.laid_length = L - V0 / w;
       s.converged = true;
-      return s;
+      return;
     }
   }
 
@@ -183,14 +196,13 @@ CatenarySolution solve_catenary(const CatenaryLine& line_in, double X, double Z,
   auto residual = [&](const Eval& ev) { return std::max(std::abs(ev.X - X), std::abs(ev.Z - Z)); };
   double H = 0, V = 0;
   Eval e;
-  if (warm && warm->H > 0.0 && warm->regime != CatenarySolution::Regime::straight &&
-      warm->regime != CatenarySolution::Regime::slack_vertical) {
-    H = warm->H;
-    V = warm->V;
-    const auto& J = warm->flexibility;
+  if (warm) {
+    H = wH;
+    V = wV;
+    const auto& J = wJ;
     const double det = J[0] * J[3] - J[1] * J[2];
     if (std::abs(det) > 0.0 && std::isfinite(det)) {  // predict along the previous flexibility
-      const double dX = X - warm->X, dZ = Z - warm->Z;
+      const double dX = X - wX, dZ = Z - wZ;
       const double Hp = H + (J[3] * dX - J[1] * dZ) / det, Vp = V + (-J[2] * dX + J[0] * dZ) / det;
       if (Hp > 0.5 * H && (!line.seabed || Vp >= 0.0)) {
         H = Hp;
@@ -259,7 +271,8 @@ CatenarySolution solve_catenary(const CatenaryLine& line_in, double X, double Z,
     s.X = X;
     s.Z = Z;
     s.flexibility = {e.J[0], e.J[1], e.J[2], e.J[3]};
-    return finish(line, H, V, s);
+    finish(line, H, V, s);
+    return;
   }
 
   // Fallback: along Z(H, V) = Z, X grows with H; bracket H and bisect.
@@ -273,7 +286,8 @@ CatenarySolution solve_catenary(const CatenaryLine& line_in, double X, double Z,
     const Eval em = evaluate(line, mid, Vb);
     if (std::abs(em.X - X) <= tol && std::abs(em.Z - Z) <= tol) {
       s.converged = true;
-      return finish(line, mid, Vb, s);
+      finish(line, mid, Vb, s);
+      return;
     }
     (em.X < X ? Hlo : Hhi) = mid;
     if (Hhi - Hlo <= 1e-15 * Hhi) break;
@@ -282,7 +296,16 @@ CatenarySolution solve_catenary(const CatenaryLine& line_in, double X, double Z,
   Vb = solve_v(line, Hb, Z);
   const Eval eb = evaluate(line, Hb, Vb);
   s.converged = std::abs(eb.X - X) <= 1e3 * tol && std::abs(eb.Z - Z) <= 1e3 * tol;
-  return finish(line, Hb, Vb, s);
+  finish(line, Hb, Vb, s);
+  return;
+}
+
+CatenarySolution solve_catenary(const CatenaryLine& line, double X, double Z, const CatenarySolution* warm,
+                                const CatenaryOptions& o) {
+  CatenarySolution s;
+  if (warm) s = *warm;
+  solve_catenary_in_place(line, X, Z, s, warm != nullptr, o);
+  return s;
 }
 
 std::array<double, 4> catenary_stiffness(const CatenaryLine& line, const CatenarySolution& s) {

@@ -75,6 +75,10 @@ std::array<double, 4> catenary_flexibility(const CatenaryLine& line, double H, d
 /// converged = false (with the best estimate) if neither method meets the tolerance.
 CatenarySolution solve_catenary(const CatenaryLine& line, double X, double Z, const CatenarySolution* warm = nullptr,
                                 const CatenaryOptions& options = {});
+/// The same, into `s`: warm-started from `s` itself when `warm` (the mooring's per-line state
+/// is solved where it lives, without copying the solution).
+void solve_catenary_in_place(const CatenaryLine& line, double X, double Z, CatenarySolution& s, bool warm,
+                             const CatenaryOptions& o = {});
 
 /// Stiffness of the fairlead in the line plane, ∂(H, V)/∂(X, Z) (N/m), the inverse of the
 /// flexibility at the solution (row-major as above). For a slack vertical line, {0, 0, 0, dV/dZ}.

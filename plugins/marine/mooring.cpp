@@ -68,7 +68,7 @@ class Mooring final : public mbd::ForceElement, public ObservableSource {
     const mbd::Vec3 pa = anchor_on_body_ ? w.point_position(ab_, ap_) : ap_;
     const mbd::Vec3 r = pf - pa;
     const double X = std::sqrt(r.x() * r.x() + r.y() * r.y());
-    s_ = marine::solve_catenary(line_, X, r.z(), have_ ? &s_ : nullptr);
+    marine::solve_catenary_in_place(line_, X, r.z(), s_, have_);
     have_ = true;
     if (!s_.converged) ++failures_;
     const mbd::Vec3 eh = X > 0.0 ? mbd::Vec3(-r.x() / X, -r.y() / X, 0.0) : mbd::Vec3::Zero();
@@ -139,7 +139,7 @@ class LumpedMooring final : public mbd::ForceElement, public ObservableSource {
     if (!started_ || (!advanced_ && t <= tc_ + eps)) {  // the statics: the catenary
       const mbd::Vec3 r = pf - pa;
       const double X = std::hypot(r.x(), r.y());
-      cat_ = marine::solve_catenary(cat_line_, X, r.z(), started_ ? &cat_ : nullptr);
+      marine::solve_catenary_in_place(cat_line_, X, r.z(), cat_, started_);
       started_ = true;
       tc_ = t;
       pf0_ = pf;
