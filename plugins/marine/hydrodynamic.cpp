@@ -37,13 +37,13 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <complex>
 #include <filesystem>
 #include <iomanip>
-#include <sstream>
 #include <limits>
+#include <sstream>
 
 #include "../common/body_util.hpp"
 #include "bem.hpp"
