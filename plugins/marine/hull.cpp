@@ -275,9 +275,24 @@ Wetted integrate(const Hull& hull, const std::vector<Vec3>& world, const std::ve
   return w;
 }
 
+CalmHull::Sums CalmHull::triangle_sums(const Vec3& a, const Vec3& b, const Vec3& c) {
+  Sums t;
+  const Vec3 centroid = (a + b + c) / 3.0;
+  const Vec3 nA = 0.5 * (b - a).cross(c - a);
+  const Vec3 s = a + b + c;
+  const Mat3 S = (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose()) / 12.0;
+  t.N = nA;
+  t.P = nA * centroid.transpose();
+  t.G = -cross_matrix(nA) * S;
+  t.H = centroid.cross(nA);
+  return t;
+}
+
 CalmHull::CalmHull(const Hull& hull, int leaf_size) : vertices_(hull.vertices), tris_(hull.triangles) {
   nodes_.reserve(2 * tris_.size() / static_cast<std::size_t>(std::max(1, leaf_size)) + 2);
   if (!tris_.empty()) build(0, static_cast<int>(tris_.size()), std::max(1, leaf_size));
+  tri_sums_.reserve(tris_.size());  // in the hierarchy's order
+  for (const auto& t : tris_) tri_sums_.push_back(triangle_sums(vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]));
 }
 
 int CalmHull::build(int first, int count, int leaf_size) {
@@ -293,13 +308,7 @@ int CalmHull::build(int first, int count, int leaf_size) {
     const Vec3 centroid = (a + b + c) / 3.0;
     clo = clo.cwiseMin(centroid);
     chi = chi.cwiseMax(centroid);
-    const Vec3 nA = 0.5 * (b - a).cross(c - a);
-    const Vec3 s = a + b + c;
-    const Mat3 S = (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose()) / 12.0;
-    sums.N += nA;
-    sums.P += nA * centroid.transpose();
-    sums.G -= cross_matrix(nA) * S;
-    sums.H += centroid.cross(nA);
+    sums.add(triangle_sums(a, b, c));
   }
   const int id = static_cast<int>(nodes_.size());
   nodes_.push_back({0.5 * (lo + hi), 0.5 * (hi - lo), -1, -1, first, count, sums});
@@ -347,11 +356,15 @@ CalmHull::Result CalmHull::integrate(const Mat3& R, const Vec3& p, double level,
     }
     for (int k = n.first; k < n.first + n.count; ++k) {
       const auto& t = tris_[static_cast<std::size_t>(k)];
-      Corner c[3];
-      for (int j = 0; j < 3; ++j) {
-        const Vec3& v = V[t[j]];
-        c[j] = {R * v, a.dot(v) + c0, -c0};
+      const double h[3] = {a.dot(V[t[0]]) + c0, a.dot(V[t[1]]) + c0, a.dot(V[t[2]]) + c0};
+      const int wet_corners = (h[0] <= 0.0) + (h[1] <= 0.0) + (h[2] <= 0.0);
+      if (wet_corners == 0) continue;
+      if (wet_corners == 3) {  // wholly below: its closed form, as for a node
+        wet.add(tri_sums_[static_cast<std::size_t>(k)]);
+        continue;
       }
+      Corner c[3];
+      for (int j = 0; j < 3; ++j) c[j] = {R * V[t[j]], h[j], -c0};
       add_wetted(c, rho_g, cut, first);
       ++visited_;
     }
@@ -360,9 +373,18 @@ CalmHull::Result CalmHull::integrate(const Mat3& R, const Vec3& p, double level,
   out.volume = a.dot(Pa) + c0 * a.dot(wet.N) + cut.volume;
   out.force = rho_g * (R * (Pa + c0 * wet.N)) + cut.force;
   out.moment = rho_g * (R * (wet.G * a + c0 * wet.H)) + cut.moment;
-  // Lowest vertex: depth-first, nearer child first, boxes that cannot hold a lower one pruned.
+  return out;
+}
+
+double CalmHull::lowest(const Mat3& R, const Vec3& p) const {
+  if (nodes_.empty()) return p.z();
+  const auto& V = vertices_;
+  const Vec3 a = R.row(2).transpose();
+  const Vec3 abs_a = a.cwiseAbs();
+  // Depth-first, nearer child first, boxes that cannot hold a lower vertex pruned.
   double best = std::numeric_limits<double>::infinity();
-  top = 0;
+  int stack[128];
+  int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& n = nodes_[static_cast<std::size_t>(stack[--top])];
@@ -378,8 +400,7 @@ CalmHull::Result CalmHull::integrate(const Mat3& R, const Vec3& p, double level,
     for (int k = n.first; k < n.first + n.count; ++k)
       for (int j : tris_[static_cast<std::size_t>(k)]) best = std::min(best, a.dot(V[j]));
   }
-  out.zmin = best + p.z();
-  return out;
+  return best + p.z();
 }
 
 }  // namespace scn::plugins::marine

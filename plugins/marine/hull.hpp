@@ -74,8 +74,9 @@ Wetted integrate(const Hull& hull, const std::vector<Vec3>& world, const std::ve
 ///   ∫ (v × n) h dA = −[nA]× S' a + c₀ c × nA,   S' = (Σ vᵢvᵢᵀ + (Σvᵢ)(Σvᵢ)ᵀ)/12,
 /// with nA the area-weighted outward normal and c the centroid: sums of N = Σ nA, P = Σ nA cᵀ,
 /// G = −Σ [nA]× S', H = Σ c × nA, turned to world axes by R. A node wholly below the level adds
-/// its sums, one wholly above is skipped, and only the triangles of leaves the level cuts are
-/// clipped as integrate() does. The lowest vertex comes from a branch-and-bound search.
+/// its sums, one wholly above is skipped; in a leaf the level cuts, a triangle wholly below
+/// adds its own sums and only the triangles the level cuts are clipped as integrate() does.
+/// The lowest vertex (lowest()) comes from a branch-and-bound search.
 class CalmHull {
  public:
   explicit CalmHull(const Hull& hull, int leaf_size = 4);
@@ -83,11 +84,12 @@ class CalmHull {
     double volume = 0;           ///< ∇ (m³)
     Vec3 force = Vec3::Zero();   ///< pressure force (N, world)
     Vec3 moment = Vec3::Zero();  ///< about p (N·m, world)
-    double zmin = 0;             ///< world z of the lowest vertex (m)
   };
   /// The hull at pose (R, p) under the level z = `level`, ρ g = `rho_g`: integrate() with
   /// eta = level everywhere and O = p, within rounding.
   [[nodiscard]] Result integrate(const Mat3& R, const Vec3& p, double level, double rho_g) const;
+  /// World z of the hull's lowest vertex at pose (R, p) (m).
+  [[nodiscard]] double lowest(const Mat3& R, const Vec3& p) const;
   /// Triangles clipped or integrated one by one in the last call (for tests and benchmarks).
   [[nodiscard]] int last_visited() const { return visited_; }
 
@@ -105,10 +107,12 @@ class CalmHull {
     int first = 0, count = 0;   // leaf: tris_[first, first + count)
     Sums sums;
   };
+  static Sums triangle_sums(const Vec3& a, const Vec3& b, const Vec3& c);
   int build(int first, int count, int leaf_size);
   std::vector<Vec3> vertices_;
   std::vector<std::array<int, 3>> tris_;
   std::vector<Node> nodes_;
+  std::vector<Sums> tri_sums_;  // per triangle, as if wholly wet
   mutable int visited_ = 0;
 };
 

@@ -73,7 +73,11 @@ class Hydrostatic final : public mbd::ForceElement, public ObservableSource {
   std::optional<double> observable(std::string_view name) const override {
     if (name == "displaced_volume") return volume_;
     if (name == "buoyancy") return buoyancy_;
-    if (name == "draft") return draft_;
+    if (name == "draft") {
+      // Calm: from the lowest vertex at the last evaluation's pose, found when asked.
+      if (calm_pose_) return std::max(0.0, level_ - calm_.lowest(R_, p_));
+      return draft_;
+    }
     return std::nullopt;
   }
 
@@ -84,7 +88,9 @@ class Hydrostatic final : public mbd::ForceElement, public ObservableSource {
     if (linear_) return apply_linear(R, p, acc);
     if (!waves_) {  // calm: the hierarchy's closed forms, only the waterline's triangles clipped
       const marine::CalmHull::Result r = calm_.integrate(R, p, level_, rho_g_);
-      draft_ = std::max(0.0, level_ - r.zmin);
+      R_ = R;
+      p_ = p;
+      calm_pose_ = true;
       return apply(r.volume, r.force, r.moment, p, acc);
     }
     marine::place(hull_, R, p, world_);
@@ -145,6 +151,9 @@ class Hydrostatic final : public mbd::ForceElement, public ObservableSource {
   std::vector<double> eta_, xs_, ys_, es_;  // per vertex; gathered (x, y, η) of the vertices that can be wet
   std::vector<std::size_t> index_;
   double volume_ = 0, buoyancy_ = 0, draft_ = 0;
+  bool calm_pose_ = false;  // the last evaluation was calm: the draft comes from R_, p_
+  mbd::Mat3 R_ = mbd::Mat3::Identity();
+  mbd::Vec3 p_ = mbd::Vec3::Zero();
 };
 
 class HydrostaticModule final : public ForceModuleKind {

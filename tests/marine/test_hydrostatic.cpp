@@ -257,7 +257,7 @@ TEST(CalmHull, EqualsTheExactIntegrationAtAnyPose) {
           EXPECT_NEAR((r.moment - ref.moment).norm(), 0.0, 1e-11 * F * size) << name << " " << z << " " << phi;
           double zmin = std::numeric_limits<double>::infinity();
           for (const Vec3& v : w) zmin = std::min(zmin, v.z());
-          EXPECT_NEAR(r.zmin, zmin, 1e-12 * size) << name;
+          EXPECT_NEAR(fast.lowest(R, p), zmin, 1e-12 * size) << name;
           ++poses;
         }
     EXPECT_EQ(poses, 90);
