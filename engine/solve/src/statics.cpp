@@ -163,16 +163,27 @@ class Statics {
     return -(svd.matrixV() * y);
   }
 
-  // Free coordinates (by name) along the dropped singular directions of K.
+  // Free coordinates (by name) that nothing holds: as many as K has dropped singular values,
+  // those that take the largest part in the dropped subspace (the diagonal of its projector,
+  // which does not depend on the basis an SVD happens to pick in a degenerate null space).
   std::vector<std::string> unconstrained(const MatX& K) const {
     std::vector<std::string> out;
     if (K.size() == 0) return out;
     Eigen::JacobiSVD<MatX> svd(K, Eigen::ComputeFullV);
     const VecX& s = svd.singularValues();
+    VecX part = VecX::Zero(nf_);
+    int k = 0;
     for (int i = 0; i < s.size(); ++i) {
       if (s(i) > o_.sv_cutoff * s(0) && s(0) > 0) continue;
-      int j = 0;
-      svd.matrixV().col(i).cwiseAbs().maxCoeff(&j);
+      part += svd.matrixV().col(i).cwiseAbs2();
+      ++k;
+    }
+    std::vector<int> order(static_cast<std::size_t>(nf_));
+    for (int j = 0; j < nf_; ++j) order[static_cast<std::size_t>(j)] = j;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return part(a) > part(b); });
+    order.resize(static_cast<std::size_t>(k));
+    std::sort(order.begin(), order.end());  // in the coordinates' order
+    for (int j : order) {
       const std::string n = coordinate_name(w_, free_[static_cast<std::size_t>(j)]);
       if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
     }
