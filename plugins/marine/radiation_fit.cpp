@@ -334,6 +334,10 @@ RadiationFit fit_band(const BemData& data, const std::vector<double>& w, const s
         const Eigen::MatrixXcd herm = 0.5 * (blk + blk.adjoint());
         lambda[x] = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(herm).eigenvalues()(0);
       }
+      // The fit at the data's frequencies, the same for every corner tried below.
+      std::vector<std::vector<cd>> fitted(entries.size(), std::vector<cd>(w.size()));
+      for (size_t e = 0; e < entries.size(); ++e)
+        for (size_t k = 0; k < w.size(); ++k) fitted[e][k] = evaluate(c.modal[e], cd(0.0, nu[k]));
       c.worst = std::numeric_limits<double>::infinity();
       for (double corner : log_grid(nu.front() / 10.0, nu.back(), 24)) {
         double shift = 0.0;
@@ -347,7 +351,7 @@ RadiationFit fit_band(const BemData& data, const std::vector<double>& w, const s
           for (size_t k = 0; k < w.size(); ++k) {
             const cd sk(0.0, nu[k]);
             const cd comp = diag ? shift * sk / (sk + corner) : cd{};
-            err = std::max(err, std::abs(evaluate(c.modal[e], sk) + comp - h[e][k]));
+            err = std::max(err, std::abs(fitted[e][k] + comp - h[e][k]));
           }
           error.push_back(err / pk[e]);
           worst = std::max(worst, error.back());
