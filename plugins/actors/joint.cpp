@@ -216,7 +216,7 @@ class JointKind final : public ActorKind {
       throw SettingError("joint actor drives revolute and prismatic joints; '" + target.name + "' is neither");
     const bool revolute = type == mbd::JointType::revolute;
     const double max_rate = model.max_rate(target.joint);
-    if (driven_rate(m_, s) > max_rate)  // m_.rate_capacity: the joint's max_rate
+    if (std::abs(driven_rate(m_, s)) > max_rate)  // m_.rate_capacity: the joint's max_rate
       throw SettingError("joint actor: rate " + format_coordinate(std::abs(s.number("rate")), revolute) +
                          "/s exceeds joint '" + target.name + "''s max_rate " + format_coordinate(max_rate, revolute) +
                          "/s: lower the rate or raise the capacity");

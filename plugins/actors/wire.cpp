@@ -89,8 +89,8 @@ class WireKind final : public ActorKind {
     if (target.kind != TargetKind::wire || target.wire == nullptr)
       throw SettingError("wire actor needs a wire target, got '" + target.name + "'");
     const mbd::Wire::Params& p = target.wire->params();
-    const double rate = s.has("rate") ? s.number("rate") : s.number("line_speed") / p.parts;
-    if (driven_rate(m_, s, p.parts) > p.max_rate) {  // m_.rate_capacity: the wire's max_rate
+    const double rate = driven_rate(m_, s, p.parts);  // the hook speed, from rate or line_speed
+    if (std::abs(rate) > p.max_rate) {               // m_.rate_capacity: the wire's max_rate
       std::ostringstream os;
       os << "wire actor: hook speed " << std::abs(rate) << " m/s exceeds wire '" << target.name << "''s max_rate "
          << p.max_rate << " m/s: lower the rate or raise the capacity";

@@ -60,13 +60,13 @@ inline void check_actor_settings(std::string_view who, const ActorManifest& m, c
       throw SettingError(std::string(who) + ": '" + r.setting + "' 0 " + r.why);
 }
 
-/// |rate| the kind moves its target at: the manifest's rate setting, or its line-rate setting
-/// divided by `parts` (a wire reeved with n parts); 0 when neither is given. What the target's
-/// `rate_capacity` bounds.
+/// The rate the kind moves its target at, signed: the manifest's rate setting, or its line-rate
+/// setting divided by `parts` (a wire reeved with n parts); 0 when neither is given. Its
+/// magnitude is what the target's `rate_capacity` bounds (dsl::driven_rate is the language's twin).
 inline double driven_rate(const ActorManifest& m, const Settings& s, int parts = 1) {
-  if (!m.rate_setting.empty() && s.has(m.rate_setting)) return std::abs(s.number(m.rate_setting));
+  if (!m.rate_setting.empty() && s.has(m.rate_setting)) return s.number(m.rate_setting);
   if (!m.line_rate_setting.empty() && s.has(m.line_rate_setting))
-    return std::abs(s.number(m.line_rate_setting)) / (parts > 1 ? parts : 1);
+    return s.number(m.line_rate_setting) / (parts > 1 ? parts : 1);
   return 0.0;
 }
 
