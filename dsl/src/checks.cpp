@@ -303,13 +303,8 @@ void run_checks(const Document& doc, const ManifestRegistry& manifests, Diagnost
   // hook loads leave their weight out, and the DAF reads it as dynamic amplification (two 25 t
   // hook blocks under a 300 t block: DAF 1.17 at rest).
   if (doc.model.lift.present) {
-    const auto setting = [&](const char* name) -> const Setting* {
-      for (const Setting& st : doc.model.lift.settings)
-        if (st.name == name) return &st;
-      return nullptr;
-    };
-    const Setting* load = setting("load");
-    if (load && !setting("rigging")) {
+    const Setting* load = doc.model.lift.setting("load");
+    if (load && !doc.model.lift.setting("rigging")) {
       std::vector<std::string> hooks;
       double mass = 0;
       for (const Capacities& c : doc.model.capacities) {

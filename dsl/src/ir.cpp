@@ -46,6 +46,12 @@ const Setting* Action::setting(const std::string& n) const {
   return nullptr;
 }
 
+const Setting* Lift::setting(const std::string& n) const {
+  for (const auto& s : settings)
+    if (s.name == n) return &s;
+  return nullptr;
+}
+
 std::optional<double> driven_rate(const plugin::ActorManifest& m, const Action& a, const Model& model) {
   if (!m.rate_setting.empty())
     if (const Setting* s = a.setting(m.rate_setting)) return s->value;

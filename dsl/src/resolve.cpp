@@ -1737,8 +1737,7 @@ void Resolver::check_lift_references() {
     const std::string near = nearest_name(name, bodies);
     diags_.error("L02", at, "undefined body '" + name + "' (" + what + ")", near.empty() ? "" : "did you mean '" + near + "'?");
   };
-  for (const auto& s : lift.settings)
-    if (s.name == "load") check(s.symbol, s.loc, "the lift's load");
+  if (const Setting* load = lift.setting("load")) check(load->symbol, load->loc, "the lift's load");
   for (const auto& c : lift.clearances) {
     check(c.a, c.loc, "clearance");
     check(c.b, c.loc, "clearance");

@@ -146,6 +146,7 @@ struct Lift {
   std::vector<CheckWindow> windows;
   SourceLoc loc;
   SourceLoc load_loc;
+  const Setting* setting(const std::string& name) const;  // nullptr when not given
 };
 
 struct ForceModule {
