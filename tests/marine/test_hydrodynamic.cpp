@@ -268,14 +268,20 @@ TEST(Hydrodynamic, ClearErrors) {
   t.body = {0, 0};
   mbd::World w;
   const plugin::Environment env;
+  // The message of the refusal; a failure when the module is made.
+  const auto refusal = [&](const Settings& settings, const plugin::Environment& e) -> std::string {
+    try {
+      (void)registry().create_force("hydrodynamic", w, "hydro", t, settings, e);
+    } catch (const std::exception& x) {
+      return x.what();
+    }
+    ADD_FAILURE() << "the module was made";
+    return {};
+  };
   Settings s;
   s.set("file", sym("/nonexistent/x.h5"));
-  try {
-    (void)registry().create_force("hydrodynamic", w, "hydro", t, s, env);
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.h5: no such file"), std::string::npos) << e.what();
-  }
+  const std::string missing = refusal(s, env);
+  EXPECT_NE(missing.find("/nonexistent/x.h5: no such file"), std::string::npos) << missing;
   // A wave from a heading the file does not cover.
   plugin::Environment sea;
   sea.sea.present = true;
@@ -289,12 +295,8 @@ TEST(Hydrodynamic, ClearErrors) {
   };
   sea.sea.waves = std::make_shared<Sideways>();
   s.set("file", sym(SCN_SPHERE_H5));
-  try {
-    (void)registry().create_force("hydrodynamic", w, "hydro", t, s, sea);
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("heading"), std::string::npos) << e.what();
-  }
+  const std::string heading = refusal(s, sea);
+  EXPECT_NE(heading.find("heading"), std::string::npos) << heading;
   // A WAMIT file without the infinite-frequency rows (PER = −1): no A∞.
   {
     const auto dir = std::filesystem::temp_directory_path() / ("scn_hydro_noinf_" + std::to_string(::getpid()));
@@ -304,12 +306,8 @@ TEST(Hydrodynamic, ClearErrors) {
     Settings wm;
     wm.set("file", sym((dir / "b.1").string()));
     wm.set("restoring", sym("off"));
-    try {
-      (void)registry().create_force("hydrodynamic", w, "hydro", t, wm, env);
-      FAIL();
-    } catch (const std::exception& e) {
-      EXPECT_NE(std::string(e.what()).find("has no infinite-frequency added mass"), std::string::npos) << e.what();
-    }
+    const std::string m = refusal(wm, env);
+    EXPECT_NE(m.find("has no infinite-frequency added mass"), std::string::npos) << m;
     std::filesystem::remove_all(dir);
   }
   // Radiation data no rational function of modest order follows (a damping with ±50 % noise):
@@ -331,14 +329,9 @@ TEST(Hydrodynamic, ClearErrors) {
     ns.set("file", sym((dir / "n.1").string()));
     ns.set("restoring", sym("off"));
     ns.set("radiation", sym("state_space"));
-    try {
-      (void)registry().create_force("hydrodynamic", w, "hydro", t, ns, env);
-      FAIL();
-    } catch (const std::exception& e) {
-      const std::string m = e.what();
-      EXPECT_NE(m.find("the state-space fit of K33 stays"), std::string::npos) << m;
-      EXPECT_NE(m.find("use radiation = convolution"), std::string::npos) << m;
-    }
+    const std::string m = refusal(ns, env);
+    EXPECT_NE(m.find("the state-space fit of K33 stays"), std::string::npos) << m;
+    EXPECT_NE(m.find("use radiation = convolution"), std::string::npos) << m;
     std::filesystem::remove_all(dir);
   }
   // The file's state-space realisation, which is not passive.
@@ -346,16 +339,10 @@ TEST(Hydrodynamic, ClearErrors) {
   ss.set("file", sym(SCN_SPHERE_H5));
   ss.set("radiation", sym("state_space"));
   ss.set("realisation", sym("file"));
-  try {
-    (void)registry().create_force("hydrodynamic", w, "hydro", t, ss, env);
-    FAIL();
-  } catch (const std::exception& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("the file's state-space realisation of the radiation memory is not passive"), std::string::npos) << m;
-    EXPECT_NE(m.find("use realisation = fit"), std::string::npos) << m;
-  }
+  const std::string m = refusal(ss, env);
+  EXPECT_NE(m.find("the file's state-space realisation of the radiation memory is not passive"), std::string::npos) << m;
+  EXPECT_NE(m.find("use realisation = fit"), std::string::npos) << m;
 }
-
 
 // In a regular wave from ahead the sphere surges, heaves and pitches, and a free body drifts
 // with the mean velocity its start gives it (no restoring in surge). The state-space option
@@ -363,7 +350,7 @@ TEST(Hydrodynamic, ClearErrors) {
 // convolution of the file's kernel within 0.5 m of surge over 80 s, 2 cm of heave and 0.003 of
 // the pitch quaternion. The file's own order-2 realisation has a negative damping at zero
 // frequency in surge; with it the drift grew to 237 m at 8 m/s (against 57 m at 0.6 m/s), and
-// it is now refused (RadiationFit.FileRealisationOfTheSphereIsRefused).
+// it is now refused (Hydrodynamic.ClearErrors; RadiationFit.FileRealisationOfTheSphereIsNotPassive).
 TEST(Hydrodynamic, StateSpaceInAWaveFollowsTheConvolution) {
   REQUIRE_SPHERE();
   std::vector<mbd::VecX> runs[2];
